@@ -1,0 +1,1 @@
+#include "orbit/control/arm_kinematics.hpp"

@@ -1,0 +1,7 @@
+# CTest + GoogleTest. One folder per product folder; support/ holds shared test utilities.
+include(GoogleTest)
+foreach(suite support control qp sim firmware)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
+    add_subdirectory(${suite})
+  endif()
+endforeach()

@@ -1,0 +1,4 @@
+# Host-side programs built with the project.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/orbit-qp/CMakeLists.txt)
+  add_subdirectory(orbit-qp)
+endif()
