@@ -2,6 +2,35 @@
 add_library(orbit_fw STATIC
   src/robot_description.cpp
   src/config.cpp
+  src/cli.cpp
+  src/sim_setup.cpp
+  src/demo.cpp
 )
 target_include_directories(orbit_fw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(orbit_fw PUBLIC orbit_sim orbit_hal orbit_control yaml-cpp urdfdom::urdfdom_model PRIVATE orbit_warnings)
+
+# The configuration orbitd uses without --config (and without $ORBITD_CONFIG): the source tree's
+# by default, so a build runs in place; a packaged build sets e.g. /etc/orbit/orbitd.yaml.
+set(ORBIT_DEFAULT_CONFIG "${PROJECT_SOURCE_DIR}/config/orbitd.yaml" CACHE FILEPATH
+    "Configuration file orbitd reads when neither --config nor ORBITD_CONFIG is given")
+set_source_files_properties(src/cli.cpp PROPERTIES
+    COMPILE_DEFINITIONS "ORBIT_DEFAULT_CONFIG=\"${ORBIT_DEFAULT_CONFIG}\"")
+
+add_executable(orbitd src/main.cpp)
+target_link_libraries(orbitd PRIVATE orbit_fw orbit_warnings)
+
+# Scenarios for lockstep runs (issue 4; owned by the scenario work).
+target_sources(orbit_fw PRIVATE
+  src/scenario.cpp
+)
+
+# The control cycle (issue 4).
+target_sources(orbit_fw PRIVATE
+  src/cycle.cpp
+  src/scan_obstacles.cpp
+)
+target_sources(orbit_fw PRIVATE
+  src/controller_setup.cpp
+  src/safety_text.cpp
+  src/scenario_run.cpp
+)

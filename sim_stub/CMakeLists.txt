@@ -1,4 +1,15 @@
-# orbit_sim: the kinematic simulator behind the HAL interfaces.
-add_library(orbit_sim INTERFACE)
-target_include_directories(orbit_sim INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(orbit_sim INTERFACE orbit_hal orbit_control)
+# orbit_sim: the kinematic simulator behind the HAL interfaces (scene, ray casting, dynamics,
+# lockstep clock, simulated devices with fault injection).
+add_library(orbit_sim STATIC
+  src/scene.cpp
+  src/ray_cast.cpp
+  src/simulator.cpp
+  src/lockstep_clock.cpp
+  src/sim_arm.cpp
+  src/sim_base.cpp
+  src/sim_range_sensor.cpp
+  src/sim_base_scanner.cpp
+  src/sim_wrist_depth.cpp
+)
+target_include_directories(orbit_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(orbit_sim PUBLIC orbit_hal orbit_control PRIVATE orbit_warnings)

@@ -22,8 +22,9 @@ struct ArmJointModel {
 struct ArmModel {
   Eigen::Isometry3d base_to_link0 = Eigen::Isometry3d::Identity();  // arm_link_0 in base_link
   std::array<ArmJointModel, kArmJoints> joints{};                   // arm_joint_1..5
-  Eigen::Isometry3d link5_to_palm = Eigen::Isometry3d::Identity();    // gripper_palm_link
-  Eigen::Isometry3d link5_to_camera = Eigen::Isometry3d::Identity();  // wrist_camera; x = optical axis
+  Eigen::Isometry3d link5_to_palm = Eigen::Isometry3d::Identity();  // gripper_palm_link
+  Eigen::Isometry3d link5_to_camera =
+      Eigen::Isometry3d::Identity();  // wrist_camera; x = optical axis
 };
 
 // Mecanum base, youbot_driver's FourSwedishWheelOmniBaseKinematic parameters.

@@ -9,7 +9,7 @@ namespace orbit::control {
 inline constexpr int kArmJoints = 5;  // youBot arm: arm_joint_1..5
 inline constexpr int kBaseDofs = 3;   // holonomic base: vx, vy, wz in the base frame
 inline constexpr int kDofs = kArmJoints + kBaseDofs;
-inline constexpr int kWheels = 4;     // LF, RF, LB, RB (youbot_driver slave order)
+inline constexpr int kWheels = 4;  // LF, RF, LB, RB (youbot_driver slave order)
 
 using ArmVector = Eigen::Matrix<double, kArmJoints, 1>;
 using ControlVector = Eigen::Matrix<double, kDofs, 1>;  // u = (qd1..qd5, vx, vy, wz)

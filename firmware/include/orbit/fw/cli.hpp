@@ -1,0 +1,40 @@
+// orbitd's command line. Parsing is a pure function so the tests can check every error message.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace orbit::fw {
+
+enum class HalKind { sim, can };
+
+struct CliOptions {
+  bool help = false;
+  std::string config;  // empty: default_config_path()
+  HalKind hal = HalKind::sim;
+  bool check_config = false;  // load and validate config + URDF, print a summary, exit
+  bool demo = false;          // scripted simulator run (issue 2)
+  double duration = 10.0;     // s, demo length (simulated time)
+  std::string log;            // scenario or demo CSV; empty: no log
+  std::string scenario;       // scenario file; empty: none
+  bool lockstep = false;      // simulated time (the only clock so far)
+};
+
+// Outcome of parsing: either options or a message for stderr (usage errors exit with 2).
+struct CliParse {
+  CliOptions options;
+  std::string error;  // empty when parsing succeeded
+};
+
+// args excludes argv[0].
+CliParse parse_cli(const std::vector<std::string>& args);
+
+// The --help text.
+std::string usage_text();
+
+// The configuration used without --config: $ORBITD_CONFIG if set and non-empty, else the
+// compile-time ORBIT_DEFAULT_CONFIG (CMake cache variable; the source tree's config/orbitd.yaml
+// unless a packaged build points it elsewhere, e.g. /etc/orbit/orbitd.yaml).
+std::string default_config_path();
+
+}  // namespace orbit::fw

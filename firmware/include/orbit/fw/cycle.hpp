@@ -1,0 +1,125 @@
+// One control cycle: sample → estimate → control → supervise → actuate → record (DESIGN §1).
+// The devices, the clock and the operator source are injected, so the same code runs under the
+// real-time loop and in lockstep against the simulator. step() is noexcept, allocation-free and
+// bounded: it never sleeps (the caller releases it every period).
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "orbit/control/whole_body_controller.hpp"
+#include "orbit/fw/operator_input.hpp"
+#include "orbit/fw/scan_obstacles.hpp"
+#include "orbit/hal/arm.hpp"
+#include "orbit/hal/base.hpp"
+#include "orbit/hal/clock.hpp"
+#include "orbit/hal/range_sensor.hpp"
+
+namespace orbit::fw {
+
+struct CycleDevices {
+  hal::Arm& arm;
+  hal::Base& base;
+  hal::RangeSensor& wrist;
+  hal::RangeSensor& scanner;
+  hal::Clock& clock;
+  OperatorSource& operator_source;
+};
+
+enum class Phase : std::uint8_t { sample, estimate, control, supervise, actuate, record };
+inline constexpr int kPhaseCount = 6;
+
+// Why the supervisor replaced the controller's command this cycle (0: it did not).
+enum StopReason : std::uint32_t {
+  kStopNone = 0,
+  kStopOperator = 1u << 0,       // operator not engaged (deadman released, link quiet)
+  kStopFeedback = 1u << 1,       // no fresh arm or base feedback this cycle
+  kStopConfiguration = 1u << 2,  // measured q or base pose unusable (NaN, far outside limits)
+  kStopController = 1u << 3,     // the QP gave no usable command (the controller brakes itself)
+};
+
+// Everything one cycle did, for telemetry and the run log (SI units, radians).
+struct CycleRecord {
+  std::int64_t cycle = 0;
+  std::int64_t t_ns = 0;  // release time of the cycle (the injected clock)
+  std::array<std::int64_t, kPhaseCount> phase_ns{};  // execution time per phase
+  control::RobotState state;
+  OperatorInput command;
+  control::ControlOutput control;  // the controller's output (before supervision)
+  control::ControlVector u = control::ControlVector::Zero();  // what was sent to the drives
+  std::uint32_t stop_reasons = kStopNone;
+  Eigen::Vector3d pivot_w = Eigen::Vector3d::Zero();
+  double camera_altitude = 0.0;  // wrist camera origin above the floor, m
+  double view_error = 0.0;       // optical axis vs line to the pivot, rad
+  double roll_error = 0.0;       // e_z^w · e_y^e
+  double r = 0.0;                // camera origin to pivot, m
+  int obstacle_count = 0;        // obstacle points offered to the controller
+};
+
+inline constexpr int kMaxKnownObstacles = 32;
+
+struct CycleOptions {
+  // The orbit pivot in the world. The simulator knows the object (as V-REP did for the paper);
+  // the wrist-sensor estimator replaces this with a measured pivot (range sensing issue).
+  Eigen::Vector3d pivot_w = Eigen::Vector3d::Zero();
+  bool pivot_known = false;
+  double configuration_tolerance = 0.05;  // rad beyond a joint limit before q is refused
+  // A static map of known obstacles, offered to the controller every cycle ahead of the scanner's
+  // points. The scanner sees 240 degrees at the front only: an obstacle the base has turned its
+  // back on would otherwise drop out of the QP (the range sensing issue adds a scan memory).
+  std::array<control::CircleObstacle, kMaxKnownObstacles> known_obstacles{};
+  int known_obstacle_count = 0;
+  control::ConvexPolygon object_footprint;  // the object as an obstacle for the base
+};
+
+class Cycle {
+ public:
+  Cycle(const control::RobotModel& model, const control::ControllerParams& params,
+        CycleDevices devices, const CycleOptions& options) noexcept;
+  Cycle(const Cycle&) = delete;
+  Cycle& operator=(const Cycle&) = delete;
+
+  // Enables the drives and reads the first feedback; the robot is taken to be at rest.
+  // Returns false when a device refuses (then the cycle must not run).
+  bool start() noexcept;
+  // Commands zero velocity and disables the drives.
+  void stop() noexcept;
+
+  void step() noexcept;
+  const CycleRecord& record() const noexcept { return record_; }
+  control::WholeBodyController& controller() noexcept { return controller_; }
+
+ private:
+  void sample() noexcept;
+  void estimate() noexcept;
+  void control() noexcept;
+  void supervise() noexcept;
+  void actuate() noexcept;
+  void fill_record() noexcept;
+  void brake(control::ControlVector& u) const noexcept;
+  bool near_known_obstacle(const Eigen::Vector2d& p_w) const noexcept;
+
+  const control::RobotModel& model_;
+  const control::ControllerParams params_;
+  CycleDevices dev_;
+  CycleOptions options_;
+  control::WholeBodyController controller_;
+
+  hal::ArmFeedback arm_fb_;
+  hal::BaseFeedback base_fb_;
+  hal::RangeReading scan_;
+  hal::RangeReading wrist_;
+  bool arm_fresh_ = false;
+  bool base_fresh_ = false;
+  bool scan_fresh_ = false;
+  ScanObstacles obstacles_;
+  control::RobotState state_;
+  control::ControlInput input_;
+  control::ControlVector u_ = control::ControlVector::Zero();       // sent this cycle
+  control::ControlVector u_prev_ = control::ControlVector::Zero();  // sent last cycle
+  std::uint32_t stop_reasons_ = kStopNone;
+  std::int64_t cycle_ = 0;
+  CycleRecord record_;
+};
+
+}  // namespace orbit::fw

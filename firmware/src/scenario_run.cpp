@@ -1,0 +1,229 @@
+#include "orbit/fw/scenario_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <limits>
+
+#include "orbit/control/configuration_check.hpp"
+#include "orbit/control/safety_rows.hpp"
+#include "orbit/fw/controller_setup.hpp"
+#include "orbit/fw/cycle.hpp"
+#include "orbit/fw/safety_text.hpp"
+#include "orbit/fw/sim_setup.hpp"
+#include "orbit/sim/lockstep_clock.hpp"
+#include "orbit/sim/sim_arm.hpp"
+#include "orbit/sim/sim_base.hpp"
+#include "orbit/sim/sim_range_sensors.hpp"
+
+namespace orbit::fw {
+
+namespace {
+
+double seconds_since(std::int64_t t0_ns, std::int64_t now_ns) noexcept {
+  return 1e-9 * static_cast<double>(now_ns - t0_ns);
+}
+
+sim::Scene scene_from(const Scenario& s) {
+  sim::Scene scene;
+  auto check = [&](sim::SceneResult r, const char* what) {
+    if (r != sim::SceneResult::ok) {
+      throw ConfigError(
+          s.source + ": scene: " + what +
+          (r == sim::SceneResult::full ? " exceeds the simulator's capacity" : " is invalid"));
+    }
+  };
+  check(scene.set_cube({s.cube_center, s.cube_edge, s.cube_yaw}), "cube");
+  for (const ScenarioPoint& p : s.points) {
+    check(scene.add_point_obstacle({p.x, p.y}), "point obstacle");
+  }
+  for (const ScenarioCylinder& c : s.cylinders) {
+    check(scene.add_cylinder({c.x, c.y, c.radius, c.height}), "cylinder");
+  }
+  return scene;
+}
+
+// The true smallest distance from the base footprint to the scene (cylinders, point poles and
+// the cube's footprint): what the safety acceptance is judged on, independent of the sensors.
+double true_obstacle_distance(const sim::Scene& scene, const control::RobotModel& model,
+                              const control::BasePose& base) noexcept {
+  const double hx = 0.5 * model.footprint.length;
+  const double hy = 0.5 * model.footprint.width;
+  double d = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < scene.cylinder_count(); ++i) {
+    const sim::Cylinder& c = scene.cylinder(i);
+    d = std::min(d, control::base_circle_distance(base, hx, hy, {c.x, c.y}, c.radius).value);
+  }
+  for (int i = 0; i < scene.point_count(); ++i) {
+    const sim::PointObstacle& p = scene.point(i);
+    d = std::min(
+        d, control::base_circle_distance(base, hx, hy, {p.x, p.y}, sim::kPointPoleRadius).value);
+  }
+  if (scene.has_cube()) {
+    const sim::Cube& c = scene.cube();
+    const control::ConvexPolygon square =
+        control::square_polygon(c.center.head<2>(), 0.5 * c.edge, c.yaw);
+    d = std::min(d, control::base_polygon_distance(base, hx, hy, square).value);
+  }
+  return d;
+}
+
+void write_header(std::ostream& os) {
+  os << "t,r,r_d,view_err,roll_err,altitude,z_min,obstacle_dist,r_r,"
+        "qd1,qd2,qd3,qd4,qd5,vx,vy,wz,cmd_vy,cmd_vz,ee_vy,ee_vz,qp_status,qp_iter,active,"
+        "mode,q1,q2,q3,q4,q5,x,y,theta,sensed_obstacle_dist,min_point_altitude,"
+        "cmd_vx,cmd_wx,cmd_wy,cmd_wz,ee_vx,ee_wx,ee_wy,ee_wz,"
+        "stop_reasons,fallback,acceleration_relaxed,obstacle_points,"
+        "t_sample_ns,t_estimate_ns,t_control_ns,t_supervise_ns,t_actuate_ns,t_record_ns\n";
+}
+
+void write_row(std::ostream& os, const CycleRecord& rec, double t, double true_obstacle,
+               const Scenario& sc) {
+  const control::ControlOutput& c = rec.control;
+  const bool orbit = rec.command.mode == control::ControlMode::orbit;
+  os << t << ',' << rec.r << ',' << c.orbit.r_d << ',' << rec.view_error << ',' << rec.roll_error
+     << ',' << rec.camera_altitude << ',' << sc.z_min << ',' << true_obstacle << ',' << sc.r_r;
+  for (int i = 0; i < control::kDofs; ++i) {
+    os << ',' << rec.u(i);
+  }
+  const double cmd_vy = orbit ? rec.command.orbit.vy : rec.command.pan(1);
+  const double cmd_vz = orbit ? rec.command.orbit.vz : rec.command.pan(2);
+  os << ',' << cmd_vy << ',' << cmd_vz << ',' << c.camera_twist_e(1) << ',' << c.camera_twist_e(2)
+     << ',' << to_string(c.status) << ',' << c.iterations << ',';
+  char text[64];
+  for (int i = 0; i < c.n_active; ++i) {
+    describe(c.active[static_cast<std::size_t>(i)], text, sizeof text);
+    os << (i ? ";" : "") << text;
+  }
+  os << ',' << (orbit ? "orbit" : "pan");
+  for (int i = 0; i < control::kArmJoints; ++i) {
+    os << ',' << rec.state.q(i);
+  }
+  os << ',' << rec.state.base.x << ',' << rec.state.base.y << ',' << rec.state.base.theta << ','
+     << c.min_obstacle_distance << ',' << c.min_altitude;
+  os << ',' << (orbit ? 0.0 : rec.command.pan(0)) << ',' << (orbit ? 0.0 : rec.command.pan(3))
+     << ',' << (orbit ? 0.0 : rec.command.pan(4)) << ',' << (orbit ? 0.0 : rec.command.pan(5));
+  os << ',' << c.camera_twist_e(0) << ',' << c.camera_twist_e(3) << ',' << c.camera_twist_e(4)
+     << ',' << c.camera_twist_e(5);
+  os << ',' << rec.stop_reasons << ',' << (c.fallback ? 1 : 0) << ','
+     << (c.acceleration_relaxed ? 1 : 0) << ',' << rec.obstacle_count;
+  for (std::int64_t ns : rec.phase_ns) {
+    os << ',' << ns;
+  }
+  os << '\n';
+}
+
+}  // namespace
+
+OperatorInput ScenarioOperator::read(std::int64_t now_ns) noexcept {
+  const double t = seconds_since(t0_ns_, now_ns);
+  OperatorInput in;
+  in.stamp_ns = now_ns;
+  in.engaged = true;
+  if (scenario_.mode == ScenarioMode::orbit) {
+    in.mode = control::ControlMode::orbit;
+    in.orbit.vy = scenario_.orbit_vy.at(t);
+    in.orbit.vz = scenario_.orbit_vz.at(t);
+    in.set_r_d = scenario_.orbit_r_d.active(t);
+    in.r_d = scenario_.orbit_r_d.at(t);
+  } else {
+    in.mode = control::ControlMode::pan;
+    for (int k = 0; k < 6; ++k) {
+      in.pan(k) = scenario_.pan[static_cast<std::size_t>(k)].at(t);
+    }
+  }
+  return in;
+}
+
+ScenarioSummary run_scenario(const OrbitdConfig& cfg, const control::RobotModel& model,
+                             const Scenario& sc, const std::string& log_path) {
+  const auto q_check = control::check_arm_configuration(model.arm, sc.q);
+  if (!q_check.ok()) {
+    throw ConfigError(sc.source + ": robot.arm: joint " + std::to_string(q_check.joint + 1) + " " +
+                      control::to_string(q_check.issue));
+  }
+  OrbitdConfig run_cfg = cfg;
+  run_cfg.loop.period = sc.period;
+  run_cfg.safety.z_min = sc.z_min;
+  run_cfg.safety.r_r = sc.r_r;
+  run_cfg.safety.r_min = sc.r_min;
+  run_cfg.safety.r_max = sc.r_max;
+  const control::ControllerParams params = controller_params_from(run_cfg, model);
+
+  sim::Simulator simulator(model, sim_config_from(run_cfg), scene_from(sc));
+  simulator.set_arm_position(sc.q);
+  simulator.set_base_pose(sc.base);
+  sim::SimArm arm(simulator);
+  sim::SimBase base(simulator);
+  sim::SimWristDepth wrist(simulator);
+  sim::SimBaseScanner scanner(simulator);
+  sim::LockstepClock clock(simulator);
+  ScenarioOperator op(sc, clock.now_ns());
+
+  CycleOptions options;
+  options.pivot_w = sc.cube_center;
+  options.pivot_known = true;
+  // The scene is known, as V-REP's was for the paper: the obstacles and the object's footprint.
+  const sim::Scene& scene = simulator.scene();
+  for (int i = 0; i < scene.cylinder_count() && options.known_obstacle_count < kMaxKnownObstacles;
+       ++i) {
+    const sim::Cylinder& c = scene.cylinder(i);
+    options.known_obstacles[static_cast<std::size_t>(options.known_obstacle_count++)] = {
+        Eigen::Vector2d(c.x, c.y), c.radius};
+  }
+  for (int i = 0; i < scene.point_count() && options.known_obstacle_count < kMaxKnownObstacles;
+       ++i) {
+    const sim::PointObstacle& p = scene.point(i);
+    options.known_obstacles[static_cast<std::size_t>(options.known_obstacle_count++)] = {
+        Eigen::Vector2d(p.x, p.y), sim::kPointPoleRadius};
+  }
+  if (static_cast<int>(sc.cylinders.size() + sc.points.size()) > kMaxKnownObstacles) {
+    throw ConfigError(sc.source + ": scene: more than " + std::to_string(kMaxKnownObstacles) +
+                      " obstacles");
+  }
+  options.object_footprint =
+      control::square_polygon(sc.cube_center.head<2>(), 0.5 * sc.cube_edge, sc.cube_yaw);
+  Cycle cycle(model, params, {arm, base, wrist, scanner, clock, op}, options);
+  if (!cycle.start()) {
+    throw ConfigError(sc.source + ": the simulated drives did not start");
+  }
+
+  std::ofstream log;
+  if (!log_path.empty()) {
+    log.open(log_path);
+    if (!log) {
+      throw ConfigError(log_path + ": cannot write the log");
+    }
+    log.precision(9);
+    write_header(log);
+  }
+
+  ScenarioSummary summary;
+  summary.min_true_obstacle_distance = std::numeric_limits<double>::infinity();
+  summary.min_camera_altitude = std::numeric_limits<double>::infinity();
+  const auto wall0 = std::chrono::steady_clock::now();
+  const std::int64_t period_ns = static_cast<std::int64_t>(std::llround(sc.period * 1e9));
+  const std::int64_t cycles = cycle_count(sc.duration, sc.period);
+  const std::int64_t t0 = clock.now_ns();
+  for (std::int64_t k = 0; k < cycles; ++k) {
+    clock.sleep_until_ns(t0 + k * period_ns);
+    cycle.step();
+    const CycleRecord& rec = cycle.record();
+    const double d_true = true_obstacle_distance(simulator.scene(), model, simulator.base_pose());
+    summary.min_true_obstacle_distance = std::min(summary.min_true_obstacle_distance, d_true);
+    summary.min_camera_altitude = std::min(summary.min_camera_altitude, rec.camera_altitude);
+    if (rec.control.status != control::qp::Status::optimal) {
+      ++summary.non_optimal;
+    }
+    if (log.is_open()) {
+      write_row(log, rec, seconds_since(t0, rec.t_ns), d_true, sc);
+    }
+  }
+  cycle.stop();
+  summary.cycles = cycles;
+  summary.simulated_s = static_cast<double>(cycles) * sc.period;
+  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return summary;
+}
+
+}  // namespace orbit::fw

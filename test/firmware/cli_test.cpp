@@ -1,0 +1,101 @@
+// orbitd's argument parsing: every accepted form and every refusal with its message.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "orbit/fw/cli.hpp"
+
+namespace orbit::fw {
+namespace {
+
+CliParse parse(std::vector<std::string> args) {
+  return parse_cli(args);
+}
+
+TEST(OrbitdCli, DemoWithAllOptions) {
+  const CliParse r = parse(
+      {"--config", "a.yaml", "--hal", "sim", "--demo", "--duration", "2.5", "--log", "x.csv"});
+  ASSERT_EQ(r.error, "");
+  EXPECT_EQ(r.options.config, "a.yaml");
+  EXPECT_EQ(r.options.hal, HalKind::sim);
+  EXPECT_TRUE(r.options.demo);
+  EXPECT_FALSE(r.options.check_config);
+  EXPECT_EQ(r.options.duration, 2.5);
+  EXPECT_EQ(r.options.log, "x.csv");
+}
+
+TEST(OrbitdCli, EqualsFormAndDefaults) {
+  const CliParse r = parse({"--demo", "--duration=4", "--log=y.csv"});
+  ASSERT_EQ(r.error, "");
+  EXPECT_EQ(r.options.duration, 4.0);
+  EXPECT_EQ(r.options.log, "y.csv");
+  EXPECT_EQ(r.options.config, "");  // main falls back to default_config_path()
+  EXPECT_EQ(parse({"--demo"}).options.duration, 10.0);
+}
+
+TEST(OrbitdCli, HelpWinsOverMissingMode) {
+  EXPECT_TRUE(parse({"--help"}).options.help);
+  EXPECT_EQ(parse({"-h"}).error, "");
+  EXPECT_NE(usage_text().find("--hal sim"), std::string::npos);
+}
+
+TEST(OrbitdCli, ScenarioLockstepWithLog) {
+  const CliParse r = parse({"--hal", "sim", "--scenario", "config/scenarios/paper_case1.yaml",
+                            "--lockstep", "--log", "case1.csv"});
+  ASSERT_EQ(r.error, "");
+  EXPECT_EQ(r.options.scenario, "config/scenarios/paper_case1.yaml");
+  EXPECT_TRUE(r.options.lockstep);
+  EXPECT_EQ(r.options.log, "case1.csv");
+  EXPECT_FALSE(r.options.demo);
+}
+
+TEST(OrbitdCli, CheckConfigMode) {
+  const CliParse r = parse({"--check-config", "--config", "c.yaml"});
+  ASSERT_EQ(r.error, "");
+  EXPECT_TRUE(r.options.check_config);
+}
+
+struct Refusal {
+  std::vector<std::string> args;
+  std::string message;
+};
+
+TEST(OrbitdCli, RefusalsNameTheProblem) {
+  const std::vector<Refusal> cases = {
+      {{"--hal", "can", "--demo"},
+       "--hal can: the SocketCAN HAL is not built yet; only 'sim' is available"},
+      {{"--hal", "ethercat", "--demo"}, "--hal: unknown HAL 'ethercat' (available: sim)"},
+      {{"--demo", "--frobnicate"}, "unknown option '--frobnicate' (see --help)"},
+      {{"--demo", "extra"}, "unexpected argument 'extra' (see --help)"},
+      {{"--demo", "--config"}, "--config needs a value"},
+      {{"--demo", "--config="}, "--config needs a non-empty value"},
+      {{"--demo", "--duration", "abc"}, "--duration: expected seconds in (0, 3600], got 'abc'"},
+      {{"--demo", "--duration", "-1"}, "--duration: expected seconds in (0, 3600], got '-1'"},
+      {{"--demo", "--duration", "0"}, "--duration: expected seconds in (0, 3600], got '0'"},
+      {{"--demo", "--duration", "nan"}, "--duration: expected seconds in (0, 3600], got 'nan'"},
+      {{"--demo", "--duration", "4000"}, "--duration: expected seconds in (0, 3600], got '4000'"},
+      {{"--demo", "--duration", "2s"}, "--duration: expected seconds in (0, 3600], got '2s'"},
+      {{"--demo", "--demo"}, "--demo given twice"},
+      {{"--demo=yes"}, "--demo takes no value"},
+      {{"--demo", "--check-config"}, "--demo, --scenario and --check-config exclude each other"},
+      {{"--demo", "--scenario", "s.yaml", "--lockstep"},
+       "--demo, --scenario and --check-config exclude each other"},
+      {{"--log", "x.csv"}, "--log applies to --scenario or --demo only"},
+      {{"--scenario", "s.yaml", "--duration", "3"}, "--duration applies to --demo only"},
+      {{"--scenario", "s.yaml"},
+       "--scenario needs --lockstep (the real-time loop on the real clock comes with the firmware "
+       "issue)"},
+      {{"--demo", "--lockstep"}, "--lockstep applies to --scenario only"},
+      {{"--scenario="}, "--scenario needs a non-empty value"},
+      {{}, "nothing to run: give --scenario FILE --lockstep, --demo or --check-config"},
+  };
+  for (const Refusal& c : cases) {
+    std::string joined;
+    for (const auto& a : c.args) joined += a + " ";
+    EXPECT_EQ(parse(c.args).error, c.message) << "args: " << joined;
+  }
+}
+
+}  // namespace
+}  // namespace orbit::fw
