@@ -5,8 +5,11 @@ usage: /usr/bin/python3 tools/plot_run.py LOG.csv OUTDIR
 
 Columns are found by header name, so logs with more columns (later issues add many) still work;
 a plot whose columns are absent is skipped and listed in metrics.json under "skipped".
-Writes OUTDIR/{joint_angles,joint_velocities,base_path,base_velocities,camera_height,ranges}.png
-and OUTDIR/metrics.json. Exit status: 0 success, 1 unreadable or empty log, 2 bad arguments.
+Scenario logs (orbitd --scenario) give the paper's figure set (Baberg et al., ICRA 2016,
+Figs. 5-18): input.png, distance.png, view_error.png, roll.png, altitude.png, obstacle.png,
+velocities.png; demo logs give joint_angles, joint_velocities, base_path, base_velocities,
+camera_height and ranges. Both write OUTDIR/metrics.json (for scenario logs with the acceptance
+figures of merit under "orbit"). Exit status: 0 success, 1 unreadable or empty log, 2 bad arguments.
 """
 
 import csv
@@ -108,6 +111,8 @@ def plot_joint_velocities(cols, outdir, written):
 
 
 def plot_base_path(cols, outdir, written):
+    if not have(cols, ["base_x", "base_y"]) and have(cols, ["x", "y"]):
+        cols = dict(cols, base_x=cols["x"], base_y=cols["y"])  # scenario logs name them x, y
     if not have(cols, ["base_x", "base_y"]):
         return False
     fig, ax = plt.subplots(figsize=(7, 7))
@@ -174,6 +179,114 @@ def plot_ranges(cols, outdir, written):
     return True
 
 
+def time_plot(cols, outdir, written, name, title, ylabel, series, bounds=()):
+    """One figure of several columns against t; series: (column, label, scale); bounds likewise,
+    drawn dashed (a limit or a desired value)."""
+    if not have(cols, [c for c, _, _ in series]):
+        return False
+    fig, ax = plt.subplots(figsize=(9, 4))
+    for c, label, scale in series:
+        ax.plot(cols["t"], [scale * v for v in cols[c]], label=label)
+    for c, label, scale in bounds:
+        if c in cols:
+            ax.plot(cols["t"], [scale * v for v in cols[c]], "--", label=label)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel(ylabel)
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize=8)
+    ax.set_title(title)
+    save(fig, outdir, name, written)
+    return True
+
+
+DEG = 180.0 / math.pi
+
+
+def plot_input(cols, outdir, written):  # paper Figs. 5, 6
+    return time_plot(cols, outdir, written, "input.png",
+                     "Operator input and the sensor's velocity in {e}", "velocity [m/s]",
+                     [("cmd_vy", "commanded v_y", 1.0), ("cmd_vz", "commanded v_z", 1.0),
+                      ("ee_vy", "sensor v_y", 1.0), ("ee_vz", "sensor v_z", 1.0)])
+
+
+def plot_distance(cols, outdir, written):  # Figs. 7, 8
+    return time_plot(cols, outdir, written, "distance.png",
+                     "Distance sensor - object: r(t) and the desired r_d", "distance [m]",
+                     [("r", "r(t)", 1.0)], [("r_d", "r_d", 1.0)])
+
+
+def plot_view_error(cols, outdir, written):  # Figs. 9, 10
+    return time_plot(cols, outdir, written, "view_error.png",
+                     "View error: optical axis vs line to the object", "angle [deg]",
+                     [("view_err", "view error", DEG)])
+
+
+def plot_roll(cols, outdir, written):  # Figs. 11, 12
+    return time_plot(cols, outdir, written, "roll.png",
+                     "Roll about the line of sight: e_z^b . e_y^e", "f3 [-]",
+                     [("roll_err", "roll error", 1.0)])
+
+
+def plot_altitude(cols, outdir, written):  # Figs. 13, 14
+    series = [("altitude", "sensor altitude h(t)", 1.0)]
+    if "min_point_altitude" in cols:
+        series.append(("min_point_altitude", "lowest guarded point", 1.0))
+    return time_plot(cols, outdir, written, "altitude.png", "Altitude above the floor",
+                     "height [m]", series, [("z_min", "z_min", 1.0)])
+
+
+def plot_obstacle(cols, outdir, written):  # Figs. 15, 16
+    return time_plot(cols, outdir, written, "obstacle.png",
+                     "Base footprint to the nearest obstacle", "distance [m]",
+                     [("obstacle_dist", "g(t)", 1.0)], [("r_r", "r_r", 1.0)])
+
+
+def plot_velocities(cols, outdir, written):  # Figs. 17, 18
+    names = [f"qd{i}" for i in range(1, JOINTS + 1)] + ["vx", "vy", "wz"]
+    if not have(cols, names):
+        return False
+    fig, ax = plt.subplots(figsize=(9, 5))
+    for n in names:
+        ax.plot(cols["t"], cols[n], label=n)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("[rad/s], [m/s]")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize=8, ncol=4)
+    ax.set_title("Commanded joint and base velocities u")
+    save(fig, outdir, "velocities.png", written)
+    return True
+
+
+def orbit_metrics(cols):
+    """The acceptance figures of merit of a scenario log (issue 4)."""
+    if not have(cols, ["r", "r_d", "view_err", "roll_err", "cmd_vy", "cmd_vz", "ee_vy", "ee_vz"]):
+        return None
+    t, r, rd = cols["t"], cols["r"], cols["r_d"]
+    steps = [t[k] for k in range(1, len(t)) if abs(rd[k] - rd[k - 1]) > 1e-3]
+    settled = [abs(a - b) for tk, a, b in zip(t, r, rd) if not any(0 <= tk - s <= 1.5 for s in steps)]
+    amp = max([abs(v) for v in cols["cmd_vy"] + cols["cmd_vz"]] + [0.0])
+    err2 = [(a - b) ** 2 + (c - d) ** 2 for tk, a, b, c, d in
+            zip(t, cols["ee_vy"], cols["cmd_vy"], cols["ee_vz"], cols["cmd_vz"]) if tk >= 2.0]
+    m = {
+        "r_d_steps_at": steps,
+        "max_distance_error_outside_steps": max(settled) if settled else None,
+        "initial_view_error_deg": cols["view_err"][0] * DEG,
+        "max_view_error_deg_after_2s": max([v * DEG for tk, v in zip(t, cols["view_err"]) if tk >= 2.0] or [0.0]),
+        "max_abs_roll_after_1s": max([abs(v) for tk, v in zip(t, cols["roll_err"]) if tk >= 1.0] or [0.0]),
+        "command_amplitude": amp,
+        "tracking_rms_after_2s": math.sqrt(sum(err2) / len(err2)) if err2 else None,
+    }
+    if amp > 0 and m["tracking_rms_after_2s"] is not None:
+        m["tracking_rms_percent_of_amplitude"] = 100.0 * m["tracking_rms_after_2s"] / amp
+    if have(cols, ["altitude", "z_min"]):
+        m["min_altitude_margin"] = min(a - z for a, z in zip(cols["altitude"], cols["z_min"]))
+    if have(cols, ["obstacle_dist", "r_r"]):
+        m["min_obstacle_margin"] = min(g - rr for g, rr in zip(cols["obstacle_dist"], cols["r_r"]))
+    if "qp_iter" in cols:
+        m["max_qp_iterations"] = max(finite(cols["qp_iter"]))
+    return m
+
+
 def max_abs(values):
     v = finite(values)
     return max(abs(x) for x in v) if v else None
@@ -207,13 +320,18 @@ def metrics(cols):
     if "cam_z" in cols:
         z = finite(cols["cam_z"])
         m["camera_z_min"], m["camera_z_max"] = min(z), max(z)
+    orbit = orbit_metrics(cols)
+    if orbit is not None:
+        m["orbit"] = orbit
     for n in ("wrist_depth", "scan_min"):
         if n in cols:
             v = finite(cols[n])
             m[f"{n}_min"] = min(v) if v else None
             m[f"{n}_valid_fraction"] = len(v) / len(cols[n])
     m["non_finite_cells"] = {
-        h: sum(1 for v in vals if not math.isfinite(v)) for h, vals in cols.items() if any(not math.isfinite(v) for v in vals)
+        h: sum(1 for v in vals if not math.isfinite(v))
+        for h, vals in cols.items()
+        if any(not math.isfinite(v) for v in vals) and any(math.isfinite(v) for v in vals)  # text columns aside
     }
     return m
 
@@ -241,7 +359,10 @@ def main(argv):
         return 1
     os.makedirs(outdir, exist_ok=True)
     written, skipped = [], []
-    for plot in (plot_joint_angles, plot_joint_velocities, plot_base_path, plot_base_velocities, plot_camera_height, plot_ranges):
+    plots = (plot_input, plot_distance, plot_view_error, plot_roll, plot_altitude, plot_obstacle,
+             plot_velocities, plot_joint_angles, plot_joint_velocities, plot_base_path,
+             plot_base_velocities, plot_camera_height, plot_ranges)
+    for plot in plots:
         if not plot(cols, outdir, written):
             skipped.append(plot.__name__.removeprefix("plot_"))
     m = metrics(cols)

@@ -4,7 +4,7 @@
 #include <numbers>
 
 #include "orbit/control/whole_body_controller.hpp"
-#include "youbot_test_model.hpp"
+#include "test_robot.hpp"
 
 namespace {
 
@@ -12,16 +12,8 @@ using namespace orbit::control;
 
 void BM_WholeBodyControllerOrbitStep(benchmark::State& state) {
   constexpr double kDeg = std::numbers::pi / 180.0;
-  RobotModel model;
-  model.arm = test::youbot_arm_model();
-  model.base = {0.0475, 0.235, 0.15};
-  model.base_link_height = 0.0815;
-  model.footprint = {0.58, 0.38};
-  ControllerParams params;
-  params.q_weight << 1, 1, 1, 1, 1, 4, 4, 2;
-  params.altitude_points[0] = model.arm.link5_to_camera.translation();
-  params.altitude_points[1] = Eigen::Vector3d(0, 0, 0.09);
-  params.altitude_point_count = 2;
+  const RobotModel model = test::youbot_robot_model();
+  const ControllerParams params = test::youbot_controller_params();
   WholeBodyController controller(model, params);
   RobotState s;
   s.q << 170 * kDeg, 105 * kDeg, -76 * kDeg, 62.5 * kDeg, 167.5 * kDeg;

@@ -5,28 +5,15 @@
 #include <numbers>
 
 #include "orbit/control/whole_body_controller.hpp"
-#include "youbot_test_model.hpp"
+#include "test_robot.hpp"
 
 namespace orbit::control {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-RobotModel test_model() {
-  RobotModel m;
-  m.arm = test::youbot_arm_model();
-  m.base = {0.0475, 0.235, 0.15};
-  m.base_link_height = 0.0815;
-  m.footprint = {0.58, 0.38};
-  return m;
-}
-
 ControllerParams test_params() {
-  ControllerParams p;
-  p.q_weight << 1, 1, 1, 1, 1, 4, 4, 2;
-  p.altitude_points[0] = test::youbot_arm_model().link5_to_camera.translation();
-  p.altitude_points[1] = Eigen::Vector3d(0.0, 0.0, 0.09);  // fingertips
-  p.altitude_point_count = 2;
+  ControllerParams p = test::youbot_controller_params();
   p.arm_velocity_limit = ArmVector::Constant(1.5);
   p.r_min = 0.25;
   p.r_max = 0.8;
@@ -41,7 +28,7 @@ RobotState start_state() {
 
 class ControllerLoop : public ::testing::Test {
  protected:
-  RobotModel model_ = test_model();
+  RobotModel model_ = test::youbot_robot_model();
   ControllerParams params_ = test_params();
   WholeBodyController controller_{model_, params_};
   RobotState s_ = start_state();

@@ -7,22 +7,14 @@
 
 #include "orbit/control/safety_rows.hpp"
 #include "orbit/control/task_rows.hpp"
-#include "youbot_test_model.hpp"
+#include "test_robot.hpp"
 
 namespace orbit::control {
 namespace {
 
-RobotModel test_model() {
-  RobotModel m;
-  m.arm = test::youbot_arm_model();
-  m.base_link_height = 0.0815;
-  m.footprint = {0.58, 0.38};
-  return m;
-}
-
 class RowsFiniteDifference : public ::testing::Test {
  protected:
-  RobotModel model_ = test_model();
+  RobotModel model_ = test::youbot_robot_model();
   std::mt19937_64 rng_{20261213};
 
   RobotState random_state() {

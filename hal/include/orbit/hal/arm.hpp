@@ -11,11 +11,11 @@ namespace orbit::hal {
 inline constexpr int kArmJointCount = 5;
 
 struct ArmFeedback {
-  std::int64_t stamp_ns = 0;  // CLOCK_MONOTONIC time the feedback was sampled
+  std::int64_t stamp_ns = 0;                      // CLOCK_MONOTONIC time the feedback was sampled
   std::array<double, kArmJointCount> position{};  // rad, URDF convention
   std::array<double, kArmJointCount> velocity{};  // rad/s
   std::array<double, kArmJointCount> effort{};    // N m (from motor current); 0 if unknown
-  bool fresh = false;  // false: repeated from an earlier cycle
+  bool fresh = false;                             // false: repeated from an earlier cycle
 };
 
 class Arm {

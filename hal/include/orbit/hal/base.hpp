@@ -17,7 +17,7 @@ struct BaseFeedback {
   // Odometry: pose of base_link in the odometry frame (integrated wheel motion).
   double x = 0.0, y = 0.0, theta = 0.0;  // m, m, rad
   // Measured twist of base_link in its own frame.
-  double vx = 0.0, vy = 0.0, wz = 0.0;   // m/s, m/s, rad/s
+  double vx = 0.0, vy = 0.0, wz = 0.0;  // m/s, m/s, rad/s
   bool fresh = false;
 };
 
