@@ -47,7 +47,9 @@ std::string usage_text() {
 }
 
 std::string default_config_path() {
-  if (const char* env = std::getenv("ORBITD_CONFIG"); env != nullptr && *env != '\0') return env;
+  if (const char* env = std::getenv("ORBITD_CONFIG"); env != nullptr && *env != '\0') {
+    return env;
+  }
   return ORBIT_DEFAULT_CONFIG;
 }
 
@@ -70,19 +72,27 @@ CliParse parse_cli(const std::vector<std::string>& args) {
       has_value = true;
     }
     if (kFlags.count(name) != 0) {
-      if (has_value) return {o, name + " takes no value"};
+      if (has_value) {
+        return {o, name + " takes no value"};
+      }
     } else if (kTakesValue.count(name) != 0) {
       if (!has_value) {
-        if (i + 1 >= args.size()) return {o, name + " needs a value"};
+        if (i + 1 >= args.size()) {
+          return {o, name + " needs a value"};
+        }
         value = args[++i];
       }
-      if (value.empty()) return {o, name + " needs a non-empty value"};
-    } else if (name.rfind("-", 0) == 0) {
+      if (value.empty()) {
+        return {o, name + " needs a non-empty value"};
+      }
+    } else if (name.rfind('-', 0) == 0) {
       return {o, "unknown option '" + name + "' (see --help)"};
     } else {
       return {o, "unexpected argument '" + name + "' (see --help)"};
     }
-    if (!seen.insert(name == "-h" ? "--help" : name).second) return {o, name + " given twice"};
+    if (!seen.insert(name == "-h" ? "--help" : name).second) {
+      return {o, name + " given twice"};
+    }
 
     if (name == "--help" || name == "-h") {
       o.help = true;
@@ -107,24 +117,37 @@ CliParse parse_cli(const std::vector<std::string>& args) {
         return {o, "--hal: unknown HAL '" + value + "' (available: sim)"};
       }
     } else if (name == "--duration") {
-      if (!parse_seconds(value, o.duration) || !(o.duration > 0.0) || o.duration > kMaxDemoDuration)
+      if (!parse_seconds(value, o.duration) || !(o.duration > 0.0) ||
+          o.duration > kMaxDemoDuration) {
         return {o, "--duration: expected seconds in (0, 3600], got '" + value + "'"};
+      }
     }
   }
-  if (o.help) return r;
+  if (o.help) {
+    return r;
+  }
   const bool scenario = !o.scenario.empty();
-  if (static_cast<int>(o.demo) + static_cast<int>(o.check_config) + static_cast<int>(scenario) > 1)
+  if (static_cast<int>(o.demo) + static_cast<int>(o.check_config) + static_cast<int>(scenario) >
+      1) {
     return {o, "--demo, --scenario and --check-config exclude each other"};
-  if (!o.demo && seen.count("--duration") != 0) return {o, "--duration applies to --demo only"};
-  if (!o.demo && !scenario && seen.count("--log") != 0)
+  }
+  if (!o.demo && seen.count("--duration") != 0) {
+    return {o, "--duration applies to --demo only"};
+  }
+  if (!o.demo && !scenario && seen.count("--log") != 0) {
     return {o, "--log applies to --scenario or --demo only"};
-  if (o.lockstep && !scenario) return {o, "--lockstep applies to --scenario only"};
-  if (scenario && !o.lockstep)
+  }
+  if (o.lockstep && !scenario) {
+    return {o, "--lockstep applies to --scenario only"};
+  }
+  if (scenario && !o.lockstep) {
     return {o,
             "--scenario needs --lockstep (the real-time loop on the real clock comes with the "
             "firmware issue)"};
-  if (!o.demo && !o.check_config && !scenario)
+  }
+  if (!o.demo && !o.check_config && !scenario) {
     return {o, "nothing to run: give --scenario FILE --lockstep, --demo or --check-config"};
+  }
   return r;
 }
 

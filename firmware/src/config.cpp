@@ -187,9 +187,15 @@ std::string fmt(double v) {
 }
 
 std::string describe(const Range& r) {
-  if (r.lo == -kInf && r.hi == kInf) return "any number";
-  if (r.hi == kInf) return std::string(r.lo_open ? "> " : ">= ") + fmt(r.lo);
-  if (r.lo == -kInf) return std::string(r.hi_open ? "< " : "<= ") + fmt(r.hi);
+  if (r.lo == -kInf && r.hi == kInf) {
+    return "any number";
+  }
+  if (r.hi == kInf) {
+    return std::string(r.lo_open ? "> " : ">= ") + fmt(r.lo);
+  }
+  if (r.lo == -kInf) {
+    return std::string(r.hi_open ? "< " : "<= ") + fmt(r.hi);
+  }
   return std::string("in ") + (r.lo_open ? "(" : "[") + fmt(r.lo) + ", " + fmt(r.hi) +
          (r.hi_open ? ")" : "]");
 }
@@ -225,10 +231,18 @@ struct Found {
 };
 
 std::string kind_of(const YAML::Node& n) {
-  if (n.IsMap()) return "a mapping";
-  if (n.IsSequence()) return "a sequence";
-  if (n.IsNull()) return "no value";
-  if (n.Tag() == "!") return "the quoted string \"" + n.Scalar() + "\"";
+  if (n.IsMap()) {
+    return "a mapping";
+  }
+  if (n.IsSequence()) {
+    return "a sequence";
+  }
+  if (n.IsNull()) {
+    return "no value";
+  }
+  if (n.Tag() == "!") {
+    return "the quoted string \"" + n.Scalar() + "\"";
+  }
   return "'" + n.Scalar() + "'";
 }
 
@@ -245,31 +259,47 @@ bool yaml_non_finite(std::string_view s) {
 }
 
 double parse_real(const Reporter& rep, const Found& f, std::string_view key) {
-  if (!plain_scalar(f.value)) rep.fail(f.line, key, "expected a number, got " + kind_of(f.value));
+  if (!plain_scalar(f.value)) {
+    rep.fail(f.line, key, "expected a number, got " + kind_of(f.value));
+  }
   std::string_view s = f.value.Scalar();
-  if (yaml_non_finite(s)) rep.fail(f.line, key, "must be a finite number, got " + kind_of(f.value));
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  if (yaml_non_finite(s)) {
+    rep.fail(f.line, key, "must be a finite number, got " + kind_of(f.value));
+  }
+  if (!s.empty() && s.front() == '+') {
+    s.remove_prefix(1);
+  }
   double v = 0.0;
   const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (res.ec != std::errc{} || res.ptr != s.data() + s.size())
+  if (res.ec != std::errc{} || res.ptr != s.data() + s.size()) {
     rep.fail(f.line, key, "expected a number, got " + kind_of(f.value));
-  if (!std::isfinite(v)) rep.fail(f.line, key, "must be a finite number, got " + kind_of(f.value));
+  }
+  if (!std::isfinite(v)) {
+    rep.fail(f.line, key, "must be a finite number, got " + kind_of(f.value));
+  }
   return v;
 }
 
 double check_range(const Reporter& rep, int line, std::string_view key, const Range& r, double v) {
-  if (!contains(r, v)) rep.fail(line, key, "must be " + describe(r) + ", got " + fmt(v));
+  if (!contains(r, v)) {
+    rep.fail(line, key, "must be " + describe(r) + ", got " + fmt(v));
+  }
   return v;
 }
 
 std::int64_t parse_int(const Reporter& rep, const Found& f, std::string_view key) {
-  if (!plain_scalar(f.value)) rep.fail(f.line, key, "expected an integer, got " + kind_of(f.value));
+  if (!plain_scalar(f.value)) {
+    rep.fail(f.line, key, "expected an integer, got " + kind_of(f.value));
+  }
   std::string_view s = f.value.Scalar();
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  if (!s.empty() && s.front() == '+') {
+    s.remove_prefix(1);
+  }
   std::int64_t v = 0;
   const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (res.ec != std::errc{} || res.ptr != s.data() + s.size())
+  if (res.ec != std::errc{} || res.ptr != s.data() + s.size()) {
     rep.fail(f.line, key, "expected an integer, got " + kind_of(f.value));
+  }
   return v;
 }
 
@@ -277,22 +307,30 @@ bool parse_bool(const Reporter& rep, const Found& f, std::string_view key) {
   static const std::set<std::string_view> kTrue = {"true", "True", "TRUE"};
   static const std::set<std::string_view> kFalse = {"false", "False", "FALSE"};
   if (plain_scalar(f.value)) {
-    if (kTrue.count(f.value.Scalar()) != 0) return true;
-    if (kFalse.count(f.value.Scalar()) != 0) return false;
+    if (kTrue.count(f.value.Scalar()) != 0) {
+      return true;
+    }
+    if (kFalse.count(f.value.Scalar()) != 0) {
+      return false;
+    }
   }
   rep.fail(f.line, key, "expected true or false, got " + kind_of(f.value));
 }
 
 std::string parse_file(const Reporter& rep, const Found& f, std::string_view key,
                        const std::filesystem::path& base_dir) {
-  if (!f.value.IsScalar() || f.value.Scalar().empty())
+  if (!f.value.IsScalar() || f.value.Scalar().empty()) {
     rep.fail(f.line, key, "expected a file path, got " + kind_of(f.value));
+  }
   std::filesystem::path p(f.value.Scalar());
-  if (p.is_relative()) p = base_dir / p;
+  if (p.is_relative()) {
+    p = base_dir / p;
+  }
   p = p.lexically_normal();
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(p, ec))
+  if (!std::filesystem::is_regular_file(p, ec)) {
     rep.fail(f.line, key, "file not found: " + p.string());
+  }
   return p.string();
 }
 
@@ -316,15 +354,24 @@ void flatten(const Reporter& rep, const YAML::Node& map, const std::string& pref
              const std::set<std::string_view>& leaves, std::map<std::string, Found>& out) {
   for (auto it = map.begin(); it != map.end(); ++it) {
     const std::string name = it->first.Scalar();
-    const std::string path = prefix.empty() ? name : prefix + "." + name;
+    std::string path = prefix;
+    if (!path.empty()) {
+      path += '.';
+    }
+    path += name;
     const int line = it->first.Mark().line + 1;
     const bool is_section = secs.count(path) != 0;
-    if (!is_section && leaves.count(path) == 0) rep.fail(line, path, "unknown key");
-    if (out.count(path) != 0) rep.fail(line, path, "duplicate key");
+    if (!is_section && leaves.count(path) == 0) {
+      rep.fail(line, path, "unknown key");
+    }
+    if (out.count(path) != 0) {
+      rep.fail(line, path, "duplicate key");
+    }
     out[path] = Found{it->second, line};
     if (is_section) {
-      if (!it->second.IsMap())
+      if (!it->second.IsMap()) {
         rep.fail(line, path, "expected a mapping of keys, got " + kind_of(it->second));
+      }
       flatten(rep, it->second, path, secs, leaves, out);
     }
   }
@@ -337,8 +384,9 @@ std::string parent_of(std::string_view path) {
 
 YAML::Node load_document(const Reporter& rep, const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
+  if (!std::filesystem::is_regular_file(path, ec)) {
     rep.fail(1, kDocument, "cannot read the file (missing or not a regular file)");
+  }
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -347,9 +395,12 @@ YAML::Node load_document(const Reporter& rep, const std::string& path) {
   } catch (const YAML::BadFile&) {
     rep.fail(1, kDocument, "cannot read the file");
   }
-  if (!root || root.IsNull()) rep.fail(1, kDocument, "the file is empty");
-  if (!root.IsMap())
+  if (!root || root.IsNull()) {
+    rep.fail(1, kDocument, "the file is empty");
+  }
+  if (!root.IsMap()) {
     rep.fail(root, kDocument, "expected a mapping of sections, got " + kind_of(root));
+  }
   return root;
 }
 
@@ -361,20 +412,25 @@ OrbitdConfig load_config(const std::string& path) {
 
   const auto secs = sections();
   std::set<std::string_view> leaves;
-  for (const Field& f : schema()) leaves.insert(f.path);
+  for (const Field& f : schema()) {
+    leaves.insert(f.path);
+  }
   std::map<std::string, Found> found;
   flatten(rep, root, "", secs, leaves, found);
 
   // Line of the nearest present ancestor: where a missing key should have been written.
   const auto anchor_line = [&](std::string_view key) {
     for (std::string p = parent_of(key); !p.empty(); p = parent_of(p)) {
-      if (auto it = found.find(p); it != found.end()) return it->second.line;
+      if (auto it = found.find(p); it != found.end()) {
+        return it->second.line;
+      }
     }
     return 1;
   };
   for (const auto& [sec, required] : secs) {
-    if (required && found.count(sec) == 0)
+    if (required && found.count(sec) == 0) {
       rep.fail(anchor_line(sec), sec, "missing required section");
+    }
   }
 
   OrbitdConfig cfg;
@@ -409,14 +465,16 @@ OrbitdConfig load_config(const std::string& path) {
           } else if constexpr (std::is_same_v<S, SetFile>) {
             set(cfg, parse_file(rep, f, key, base_dir));
           } else {
-            if (!f.value.IsSequence())
+            if (!f.value.IsSequence()) {
               rep.fail(f.line, key,
                        "expected a sequence of " + std::to_string(field.list_length) +
                            " numbers, got " + kind_of(f.value));
-            if (f.value.size() != field.list_length)
+            }
+            if (f.value.size() != field.list_length) {
               rep.fail(f.line, key,
                        "expected " + std::to_string(field.list_length) + " numbers, got " +
                            std::to_string(f.value.size()));
+            }
             for (std::size_t i = 0; i < field.list_length; ++i) {
               const std::string item_key = std::string(key) + "[" + std::to_string(i) + "]";
               const Found item{f.value[i], f.value[i].Mark().line + 1};

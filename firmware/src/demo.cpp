@@ -41,8 +41,12 @@ struct Ramp {
   double s, ds, dds;
 };
 Ramp ramp_at(double t, double ramp) noexcept {
-  if (t >= ramp) return {1.0, 0.0, 0.0};
-  if (t <= 0.0) return {0.0, 0.0, 0.0};
+  if (t >= ramp) {
+    return {1.0, 0.0, 0.0};
+  }
+  if (t <= 0.0) {
+    return {0.0, 0.0, 0.0};
+  }
   const double u = t / ramp;
   const double v = 1.0 - u;
   return {u * u * u * (10.0 - 15.0 * u + 6.0 * u * u), 30.0 * u * u * v * v / ramp,
@@ -64,7 +68,9 @@ sim::Scene demo_scene(double orbit_radius) {
   ok = ok && scene.add_cylinder({2.0 * r + 0.9, -1.0, 0.20, sim::kInfiniteHeight}) ==
                  sim::SceneResult::ok;
   ok = ok && scene.add_point_obstacle({r, -r - 1.0}) == sim::SceneResult::ok;
-  if (!ok) throw std::logic_error("demo scene does not fit the scene capacities");
+  if (!ok) {
+    throw std::logic_error("demo scene does not fit the scene capacities");
+  }
   return scene;
 }
 
@@ -72,7 +78,9 @@ double nearest_range(const hal::RangeReading& r) noexcept {
   double best = std::numeric_limits<double>::quiet_NaN();
   for (int i = 0; i < r.count; ++i) {
     const hal::RangeRay& ray = r.rays[static_cast<std::size_t>(i)];
-    if (ray.valid && std::isfinite(ray.range) && !(ray.range >= best)) best = ray.range;
+    if (ray.valid && std::isfinite(ray.range) && !(ray.range >= best)) {
+      best = ray.range;
+    }
   }
   return best;
 }
@@ -87,23 +95,34 @@ void check(hal::IoResult r, const char* what, double t) {
 class CsvLog {
  public:
   explicit CsvLog(const std::string& path) {
-    if (path.empty()) return;
+    if (path.empty()) {
+      return;
+    }
     file_.reset(std::fopen(path.c_str(), "w"));
-    if (!file_) throw std::runtime_error("demo: cannot open the log file " + path);
+    if (!file_) {
+      throw std::runtime_error("demo: cannot open the log file " + path);
+    }
   }
   bool enabled() const { return file_ != nullptr; }
   void text(const char* s) {
-    if (file_) std::fputs(s, file_.get());
+    if (file_) {
+      std::fputs(s, file_.get());
+    }
   }
   void value(double v, bool first = false) {
-    if (file_) std::fprintf(file_.get(), first ? "%.9g" : ",%.9g", v);
+    if (file_) {
+      std::fprintf(file_.get(), first ? "%.9g" : ",%.9g", v);
+    }
   }
   void end_row() {
-    if (file_) std::fputc('\n', file_.get());
+    if (file_) {
+      std::fputc('\n', file_.get());
+    }
   }
   void close(const std::string& path) {
-    if (file_ && std::fclose(file_.release()) != 0)
+    if (file_ && std::fclose(file_.release()) != 0) {
       throw std::runtime_error("demo: error writing the log file " + path);
+    }
   }
 
  private:
@@ -116,7 +135,9 @@ class CsvLog {
 std::string csv_header() {
   std::string h = "t";
   const auto group = [&h](const char* prefix) {
-    for (int i = 1; i <= kArmJoints; ++i) h += std::string(",") + prefix + std::to_string(i);
+    for (int i = 1; i <= kArmJoints; ++i) {
+      h += std::string(",") + prefix + std::to_string(i);
+    }
   };
   group("q");
   group("qd_cmd");
@@ -137,10 +158,11 @@ DemoScript make_demo_script(const control::RobotModel& model, const OrbitdConfig
     const double pose = kCenterPose[static_cast<std::size_t>(i)];
     const double c = std::isnan(pose) ? 0.5 * (j.lower + j.upper) : pose;
     const double room = std::min(c - j.lower, j.upper - c) - cfg.safety.joint_limit_margin;
-    if (!(room > 0.0))
+    if (!(room > 0.0)) {
       throw ConfigError(cfg.source +
                         ":1: safety.joint_limit_margin: leaves the demo no room for joint " +
                         std::to_string(i + 1));
+    }
     const double v_cap = cfg.robot.arm_velocity_scale * j.max_velocity;
     const double a_cap = cfg.robot.arm_max_acceleration[static_cast<std::size_t>(i)];
     double amp =
@@ -151,11 +173,14 @@ DemoScript make_demo_script(const control::RobotModel& model, const OrbitdConfig
     for (int k = 0; k < 200; ++k) {
       const bool v_ok = amp * (w + peak.ds) <= 0.5 * v_cap;
       const bool a_ok = amp * (w * w + 2.0 * w * peak.ds + peak.dds) <= 0.5 * a_cap;
-      if (v_ok && a_ok) break;
-      if (k % 2 == 0)
+      if (v_ok && a_ok) {
+        break;
+      }
+      if (k % 2 == 0) {
         w *= 0.9;
-      else
+      } else {
         amp *= 0.9;
+      }
     }
     d.center[i] = c;
     d.amplitude[i] = amp;
@@ -226,7 +251,9 @@ DemoSummary run_demo(const OrbitdConfig& cfg, const control::RobotModel& model, 
       const hal::RangeRay& axis = wrist_reading->rays[0];
       wrist_depth = axis.valid ? axis.range : std::numeric_limits<double>::quiet_NaN();
     }
-    if (scanner.read(*scan_reading) == hal::IoResult::ok) scan_min = nearest_range(*scan_reading);
+    if (scanner.read(*scan_reading) == hal::IoResult::ok) {
+      scan_min = nearest_range(*scan_reading);
+    }
 
     control::ArmVector q;
     control::ArmVector qd;
@@ -251,20 +278,30 @@ DemoSummary run_demo(const OrbitdConfig& cfg, const control::RobotModel& model, 
         control::base_link_in_world(pose, model.base_link_height) * ws.camera.translation();
 
     summary.max_joint_speed = std::max(summary.max_joint_speed, qd.cwiseAbs().maxCoeff());
-    if (t >= script.ramp)
+    if (t >= script.ramp) {
       summary.max_tracking_error =
           std::max(summary.max_tracking_error, (ref.q - q).cwiseAbs().maxCoeff());
+    }
 
     if (log.enabled()) {
       log.value(t, true);
-      for (int i = 0; i < kArmJoints; ++i) log.value(q[i]);
-      for (int i = 0; i < kArmJoints; ++i) log.value(cmd[static_cast<std::size_t>(i)]);
-      for (int i = 0; i < kArmJoints; ++i) log.value(qd[i]);
-      for (int i = 0; i < kArmJoints; ++i) log.value(ref.q[i]);
+      for (int i = 0; i < kArmJoints; ++i) {
+        log.value(q[i]);
+      }
+      for (int i = 0; i < kArmJoints; ++i) {
+        log.value(cmd[static_cast<std::size_t>(i)]);
+      }
+      for (int i = 0; i < kArmJoints; ++i) {
+        log.value(qd[i]);
+      }
+      for (int i = 0; i < kArmJoints; ++i) {
+        log.value(ref.q[i]);
+      }
       for (double v :
            {base_fb.x, base_fb.y, base_fb.theta, ref.base[0], ref.base[1], ref.base[2], base_fb.vx,
-            base_fb.vy, base_fb.wz, cam.x(), cam.y(), cam.z(), wrist_depth, scan_min})
+            base_fb.vy, base_fb.wz, cam.x(), cam.y(), cam.z(), wrist_depth, scan_min}) {
         log.value(v);
+      }
       log.end_row();
     }
     summary.cycles = k + 1;

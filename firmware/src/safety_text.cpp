@@ -44,7 +44,9 @@ std::size_t describe(const control::ActiveSafety& a, char* buf, std::size_t size
       break;
   }
   if (n < 0 || size == 0) {
-    if (size > 0) buf[0] = '\0';
+    if (size > 0) {
+      buf[0] = '\0';
+    }
     return 0;
   }
   return static_cast<std::size_t>(n) < size ? static_cast<std::size_t>(n) : size - 1;

@@ -24,6 +24,10 @@ double seconds_since(std::int64_t t0_ns, std::int64_t now_ns) noexcept {
   return 1e-9 * static_cast<double>(now_ns - t0_ns);
 }
 
+}  // namespace
+
+namespace {
+
 sim::Scene scene_from(const Scenario& s) {
   sim::Scene scene;
   auto check = [&](sim::SceneResult r, const char* what) {
@@ -135,8 +139,11 @@ OperatorInput ScenarioOperator::read(std::int64_t now_ns) noexcept {
   return in;
 }
 
-ScenarioSummary run_scenario(const OrbitdConfig& cfg, const control::RobotModel& model,
-                             const Scenario& sc, const std::string& log_path) {
+namespace {
+
+// The scenario's own limits replace the config's safety values for the run.
+control::ControllerParams scenario_params(const OrbitdConfig& cfg, const control::RobotModel& model,
+                                          const Scenario& sc) {
   const auto q_check = control::check_arm_configuration(model.arm, sc.q);
   if (!q_check.ok()) {
     throw ConfigError(sc.source + ": robot.arm: joint " + std::to_string(q_check.joint + 1) + " " +
@@ -148,46 +155,76 @@ ScenarioSummary run_scenario(const OrbitdConfig& cfg, const control::RobotModel&
   run_cfg.safety.r_r = sc.r_r;
   run_cfg.safety.r_min = sc.r_min;
   run_cfg.safety.r_max = sc.r_max;
-  const control::ControllerParams params = controller_params_from(run_cfg, model);
+  return controller_params_from(run_cfg, model);
+}
 
-  sim::Simulator simulator(model, sim_config_from(run_cfg), scene_from(sc));
-  simulator.set_arm_position(sc.q);
-  simulator.set_base_pose(sc.base);
-  sim::SimArm arm(simulator);
-  sim::SimBase base(simulator);
-  sim::SimWristDepth wrist(simulator);
-  sim::SimBaseScanner scanner(simulator);
-  sim::LockstepClock clock(simulator);
-  ScenarioOperator op(sc, clock.now_ns());
-
-  CycleOptions options;
-  options.pivot_w = sc.cube_center;
-  options.pivot_known = true;
-  // The scene is known, as V-REP's was for the paper: the obstacles and the object's footprint.
-  const sim::Scene& scene = simulator.scene();
-  for (int i = 0; i < scene.cylinder_count() && options.known_obstacle_count < kMaxKnownObstacles;
-       ++i) {
-    const sim::Cylinder& c = scene.cylinder(i);
-    options.known_obstacles[static_cast<std::size_t>(options.known_obstacle_count++)] = {
-        Eigen::Vector2d(c.x, c.y), c.radius};
-  }
-  for (int i = 0; i < scene.point_count() && options.known_obstacle_count < kMaxKnownObstacles;
-       ++i) {
-    const sim::PointObstacle& p = scene.point(i);
-    options.known_obstacles[static_cast<std::size_t>(options.known_obstacle_count++)] = {
-        Eigen::Vector2d(p.x, p.y), sim::kPointPoleRadius};
-  }
+// The scene is known, as V-REP's was for the paper: the obstacles and the object's footprint.
+CycleOptions known_scene(const Scenario& sc, const sim::Scene& scene) {
   if (static_cast<int>(sc.cylinders.size() + sc.points.size()) > kMaxKnownObstacles) {
     throw ConfigError(sc.source + ": scene: more than " + std::to_string(kMaxKnownObstacles) +
                       " obstacles");
   }
+  CycleOptions options;
+  options.pivot_w = sc.cube_center;
+  options.pivot_known = true;
+  for (int i = 0; i < scene.cylinder_count(); ++i) {
+    const sim::Cylinder& c = scene.cylinder(i);
+    options.known_obstacles[static_cast<std::size_t>(options.known_obstacle_count++)] = {
+        Eigen::Vector2d(c.x, c.y), c.radius};
+  }
+  for (int i = 0; i < scene.point_count(); ++i) {
+    const sim::PointObstacle& p = scene.point(i);
+    options.known_obstacles[static_cast<std::size_t>(options.known_obstacle_count++)] = {
+        Eigen::Vector2d(p.x, p.y), sim::kPointPoleRadius};
+  }
   options.object_footprint =
       control::square_polygon(sc.cube_center.head<2>(), 0.5 * sc.cube_edge, sc.cube_yaw);
-  Cycle cycle(model, params, {arm, base, wrist, scanner, clock, op}, options);
-  if (!cycle.start()) {
+  return options;
+}
+
+sim::SimConfig scenario_sim_config(const OrbitdConfig& cfg, const Scenario& sc) {
+  sim::SimConfig s = sim_config_from(cfg);
+  s.initial_q = sc.q;
+  s.initial_pose = sc.base;
+  return s;
+}
+
+}  // namespace
+
+LockstepRig::LockstepRig(const OrbitdConfig& cfg, const control::RobotModel& model,
+                         const Scenario& sc)
+    : model_(model),
+      params_(scenario_params(cfg, model, sc)),
+      simulator_(model, scenario_sim_config(cfg, sc), scene_from(sc)),
+      arm_(simulator_),
+      base_(simulator_),
+      wrist_(simulator_),
+      scanner_(simulator_),
+      clock_(simulator_),
+      operator_(sc, clock_.now_ns()),
+      period_ns_(static_cast<std::int64_t>(std::llround(sc.period * 1e9))),
+      cycles_(cycle_count(sc.duration, sc.period)),
+      t0_ns_(clock_.now_ns()) {
+  cycle_ = std::make_unique<Cycle>(model_, params_,
+                                   CycleDevices{arm_, base_, wrist_, scanner_, clock_, operator_},
+                                   known_scene(sc, simulator_.scene()));
+  if (!cycle_->start()) {
     throw ConfigError(sc.source + ": the simulated drives did not start");
   }
+}
 
+void LockstepRig::step(std::int64_t k) noexcept {
+  clock_.sleep_until_ns(t0_ns_ + k * period_ns_);
+  cycle_->step();
+}
+
+double LockstepRig::true_obstacle_distance() const noexcept {
+  return fw::true_obstacle_distance(simulator_.scene(), model_, simulator_.base_pose());
+}
+
+ScenarioSummary run_scenario(const OrbitdConfig& cfg, const control::RobotModel& model,
+                             const Scenario& sc, const std::string& log_path) {
+  LockstepRig rig(cfg, model, sc);
   std::ofstream log;
   if (!log_path.empty()) {
     log.open(log_path);
@@ -202,26 +239,22 @@ ScenarioSummary run_scenario(const OrbitdConfig& cfg, const control::RobotModel&
   summary.min_true_obstacle_distance = std::numeric_limits<double>::infinity();
   summary.min_camera_altitude = std::numeric_limits<double>::infinity();
   const auto wall0 = std::chrono::steady_clock::now();
-  const std::int64_t period_ns = static_cast<std::int64_t>(std::llround(sc.period * 1e9));
-  const std::int64_t cycles = cycle_count(sc.duration, sc.period);
-  const std::int64_t t0 = clock.now_ns();
-  for (std::int64_t k = 0; k < cycles; ++k) {
-    clock.sleep_until_ns(t0 + k * period_ns);
-    cycle.step();
-    const CycleRecord& rec = cycle.record();
-    const double d_true = true_obstacle_distance(simulator.scene(), model, simulator.base_pose());
+  for (std::int64_t k = 0; k < rig.cycles(); ++k) {
+    rig.step(k);
+    const CycleRecord& rec = rig.record();
+    const double d_true = rig.true_obstacle_distance();
     summary.min_true_obstacle_distance = std::min(summary.min_true_obstacle_distance, d_true);
     summary.min_camera_altitude = std::min(summary.min_camera_altitude, rec.camera_altitude);
     if (rec.control.status != control::qp::Status::optimal) {
       ++summary.non_optimal;
     }
     if (log.is_open()) {
-      write_row(log, rec, seconds_since(t0, rec.t_ns), d_true, sc);
+      write_row(log, rec, rig.seconds(rec.t_ns), d_true, sc);
     }
   }
-  cycle.stop();
-  summary.cycles = cycles;
-  summary.simulated_s = static_cast<double>(cycles) * sc.period;
+  rig.cycle().stop();
+  summary.cycles = rig.cycles();
+  summary.simulated_s = static_cast<double>(rig.cycles()) * sc.period;
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return summary;
 }

@@ -25,3 +25,10 @@ add_test(NAME OrbitdExe.BadScenarioMessage
           -DEXPECT_RC=1
           "-DEXPECT_STDERR=orbitd: configuration error: ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_scenario.yaml:3: period: must be in (0, 0.1], got -0.004"
           -P ${PROJECT_SOURCE_DIR}/test/firmware/expect_exit.cmake)
+
+# No heap on the real-time path: the cycle against the simulator under an allocation counter.
+add_executable(test_cycle_allocation cycle_allocation_test.cpp)
+target_link_libraries(test_cycle_allocation PRIVATE orbit_fw orbit_test_alloc GTest::gtest_main
+                      orbit_warnings)
+target_compile_definitions(test_cycle_allocation PRIVATE ORBIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_cycle_allocation PROPERTIES TIMEOUT 600)

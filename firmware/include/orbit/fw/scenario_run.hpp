@@ -5,10 +5,17 @@
 #include <cstdint>
 #include <string>
 
+#include <memory>
+
 #include "orbit/control/robot_model.hpp"
 #include "orbit/fw/config.hpp"
+#include "orbit/fw/cycle.hpp"
 #include "orbit/fw/operator_input.hpp"
 #include "orbit/fw/scenario.hpp"
+#include "orbit/sim/lockstep_clock.hpp"
+#include "orbit/sim/sim_arm.hpp"
+#include "orbit/sim/sim_base.hpp"
+#include "orbit/sim/sim_range_sensors.hpp"
 
 namespace orbit::fw {
 
@@ -22,6 +29,40 @@ class ScenarioOperator final : public OperatorSource {
  private:
   const Scenario& scenario_;
   std::int64_t t0_ns_;
+};
+
+// A scenario's simulated robot and the real Cycle around it, built once (init: allocates and
+// throws ConfigError); step() then runs one period in lockstep without allocating.
+class LockstepRig {
+ public:
+  LockstepRig(const OrbitdConfig& cfg, const control::RobotModel& model, const Scenario& scenario);
+  LockstepRig(const LockstepRig&) = delete;
+  LockstepRig& operator=(const LockstepRig&) = delete;
+
+  std::int64_t cycles() const noexcept { return cycles_; }  // cycles the scenario lasts
+  // Advances simulated time to the k-th release and runs the cycle there.
+  void step(std::int64_t k) noexcept;
+  // The true distance from the base footprint to the scene's obstacles and the cube.
+  double true_obstacle_distance() const noexcept;
+  const CycleRecord& record() const noexcept { return cycle_->record(); }
+  double seconds(std::int64_t t_ns) const noexcept { return 1e-9 * double(t_ns - t0_ns_); }
+  sim::Simulator& simulator() noexcept { return simulator_; }
+  Cycle& cycle() noexcept { return *cycle_; }
+
+ private:
+  const control::RobotModel& model_;
+  control::ControllerParams params_;
+  sim::Simulator simulator_;
+  sim::SimArm arm_;
+  sim::SimBase base_;
+  sim::SimWristDepth wrist_;
+  sim::SimBaseScanner scanner_;
+  sim::LockstepClock clock_;
+  ScenarioOperator operator_;
+  std::unique_ptr<Cycle> cycle_;  // built last, from everything above
+  std::int64_t period_ns_ = 0;
+  std::int64_t cycles_ = 0;
+  std::int64_t t0_ns_ = 0;
 };
 
 struct ScenarioSummary {
