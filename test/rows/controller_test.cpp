@@ -4,6 +4,7 @@
 
 #include <numbers>
 
+#include "orbit/control/mecanum.hpp"
 #include "orbit/control/whole_body_controller.hpp"
 #include "test_robot.hpp"
 
@@ -154,6 +155,44 @@ TEST_F(ObstacleLoop, PanningForwardStopsTheBaseAtTheObstacleDistance) {
   EXPECT_GE(nearest_, params_.r_r - 1e-4);
   EXPECT_NEAR(out.min_obstacle_distance, params_.r_r + params_.bound_margin, 1e-3);
   EXPECT_TRUE(reported(SafetyKind::obstacle, out));
+}
+
+TEST_F(ObstacleLoop, TheObjectFootprintHoldsTheBaseOffAndItGoesAround) {
+  // The object itself is an obstacle for the base: a 0.2 m cube footprint ahead, turned 30 deg.
+  // Panning forward, the camera may pass over the cube, but the base must keep r_r from it: it
+  // comes to the bound and slides around the object.
+  in_.mode = ControlMode::pan;
+  in_.object_footprint = square_polygon(Eigen::Vector2d(1.3, 0.1), 0.1, 0.5);
+  controller_.reset(s_, in_);
+  in_.pan(0) = 0.2;
+  bool engaged = false;
+  for (int k = 0; k < 3000; ++k) {
+    const ControlOutput& out = run(params_.period);
+    engaged = engaged || reported(SafetyKind::object_footprint, out);
+  }
+  EXPECT_GE(nearest_, params_.r_r - 1e-4);
+  EXPECT_LE(nearest_, params_.r_r + params_.bound_margin + 2e-3);  // it came to the bound
+  EXPECT_TRUE(engaged);
+  EXPECT_GT(s_.base.x, 1.3);  // and went on past the object
+}
+
+TEST_F(ControllerLoop, WheelSpeedLimitHoldsWhenTheBaseMustHurry) {
+  // A low wheel limit (4 rad/s ≈ 0.19 m/s straight ahead) against a fast forward pan.
+  ControllerParams p = params_;
+  p.wheel_speed_limit = 4.0;
+  WholeBodyController c(model_, p);
+  in_.mode = ControlMode::pan;
+  c.reset(s_, in_);
+  in_.pan(0) = 0.5;
+  bool limited = false;
+  for (int k = 0; k < 1500; ++k) {
+    const ControlOutput& out = c.step(s_, in_);
+    const WheelVector w = mecanum_wheel_speeds(model_.base, out.u.tail<kBaseDofs>());
+    ASSERT_LE(w.cwiseAbs().maxCoeff(), p.wheel_speed_limit + 1e-9) << "step " << k;
+    limited = limited || reported(SafetyKind::wheel_speed, out);
+    s_ = advance(s_, out.u, p.period);
+  }
+  EXPECT_TRUE(limited);
 }
 
 class JointLimitLoop : public ControllerLoop {
