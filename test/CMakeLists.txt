@@ -1,6 +1,6 @@
 # CTest + GoogleTest. One folder per product folder; support/ holds shared test utilities.
 include(GoogleTest)
-foreach(suite support control rows qp sim firmware scenario acceptance)
+foreach(suite support control rows qp sim firmware scenario acceptance rt)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()

@@ -153,18 +153,16 @@ void WholeBodyController::build_safety_rows(const ControlInput& in,
   }
 
   // The nearest kMaxObstacleRows obstacles within range, by insertion into a sorted list.
+  const Eigen::Matrix2d R_b_w = Eigen::Rotation2Dd(-ks_.base.theta).toRotationMatrix();
+  const Eigen::Vector2d t_w_b(ks_.base.x, ks_.base.y);
   std::array<int, kMaxObstacleRows> nearest{};
   std::array<double, kMaxObstacleRows> nearest_d{};
   int n_nearest = 0;
   const int n_obstacles = std::clamp(in.obstacle_count, 0, kMaxObstacles);
   for (int o = 0; o < n_obstacles; ++o) {
     const CircleObstacle& ob = in.obstacles[static_cast<std::size_t>(o)];
-    const double d =
-        rectangle_signed_distance(hx, hy,
-                                  Eigen::Rotation2Dd(ks_.base.theta).inverse() *
-                                      (ob.p_w - Eigen::Vector2d(ks_.base.x, ks_.base.y)))
-            .distance -
-        ob.radius;
+    const Eigen::Vector2d p_b = R_b_w * (ob.p_w - t_w_b);
+    const double d = rectangle_signed_distance(hx, hy, p_b).distance - ob.radius;
     out_.min_obstacle_distance = std::min(out_.min_obstacle_distance, d);
     if (d > params_.obstacle_range) {
       continue;
