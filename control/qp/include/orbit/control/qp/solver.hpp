@@ -12,20 +12,29 @@
 namespace orbit::control::qp {
 
 namespace detail {
-// Dot product of two length-N arrays with two interleaved partial sums: a fixed, deterministic
-// summation order that the compiler can map onto 2-wide SIMD (a single running sum cannot be).
+// Fixed-size views of the solver's plain arrays. Eigen maps fixed-size vector expressions onto
+// SIMD packets in a fixed, deterministic order; g++ 12 -O3 left the equivalent scalar loops
+// (Givens updates of J's columns, the dot products) scalar, as the disassembly showed.
+template <int N>
+using Vec = Eigen::Matrix<double, N, 1>;
+template <int N>
+using VecMap = Eigen::Map<Vec<N>>;
+template <int N>
+using ConstVecMap = Eigen::Map<const Vec<N>>;
+
+// Dot product of two length-N arrays.
 template <int N>
 inline double dot(const double* a, const double* b) noexcept {
-  double s0 = 0.0, s1 = 0.0;
-#pragma GCC unroll 64
-  for (int k = 0; k + 1 < N; k += 2) {
-    s0 += a[k] * b[k];
-    s1 += a[k + 1] * b[k + 1];
-  }
-  if constexpr (N % 2 == 1) {
-    s0 += a[N - 1] * b[N - 1];
-  }
-  return s0 + s1;
+  return ConstVecMap<N>(a).dot(ConstVecMap<N>(b));
+}
+
+// (a, b) <- (c a + s b, c b - s a) for two length-N arrays: one Givens rotation of two columns.
+template <int N>
+inline void rotate(double* a, double* b, double c, double s) noexcept {
+  VecMap<N> va(a), vb(b);
+  const Vec<N> ta = va;
+  va = c * ta + s * vb;
+  vb = c * vb - s * ta;
 }
 }  // namespace detail
 
@@ -62,6 +71,7 @@ class Solver {
   double slack(const ProblemType& p, int id) const noexcept;
   void rotate_into_r(double* d, int q) noexcept;
   void add_active(const double* d, int id, double u) noexcept;
+  void add_equalities(const ProblemType& p, double dep2) noexcept;
   void drop_active(int position) noexcept;
   void mark(int id, bool active) noexcept;
   void primal_dual_from_factor(const ProblemType& p) noexcept;
@@ -74,6 +84,9 @@ class Solver {
   double j_[N][N] = {};
   // R upper triangular, column c is r_[c][0..c].
   double r_[N][N] = {};
+  // 1 / R's diagonal, computed when a column enters: the triangular solves then multiply instead
+  // of divide, which takes the division latency out of their serial dependency chains.
+  double r_inv_[N] = {};
   double x_[N] = {};
   double u_[N] = {};  // multipliers (≥ form, ≥ 0 for inequalities) of the active constraints
   int active_[N] = {};
@@ -99,27 +112,16 @@ bool Solver<N, ME, MI>::valid(const ProblemType& p) const noexcept {
   // finite * 0 == 0, while Inf * 0 and NaN * 0 are NaN: sums of such products test every entry.
   // One accumulator per column keeps the loops vectorizable. H's finiteness is left to the
   // Cholesky factorization, whose pivot test fails on any non-finite entry of the lower triangle.
-  double acc[N];
-  for (int k = 0; k < N; ++k) {
-    acc[k] = p.f(k) * 0.0;
-  }
+  detail::Vec<N> acc = p.f * 0.0;
+  double acc_b = 0.0;
   for (int e = 0; e < p.n_eq; ++e) {
-    const double* a = p.Aeq.data() + e * N;
-    for (int k = 0; k < N; ++k) {
-      acc[k] += a[k] * 0.0;
-    }
-    acc[0] += p.beq(e) * 0.0;
+    acc += detail::ConstVecMap<N>(p.Aeq.data() + e * N) * 0.0;
+    acc_b += p.beq(e) * 0.0;
   }
   for (int r = 0; r < p.n_in; ++r) {
-    const double* a = p.A.data() + r * N;
-    for (int k = 0; k < N; ++k) {
-      acc[k] += a[k] * 0.0;
-    }
+    acc += detail::ConstVecMap<N>(p.A.data() + r * N) * 0.0;
   }
-  double sum = 0.0;
-  for (int k = 0; k < N; ++k) {
-    sum += acc[k];
-  }
+  const double sum = acc.sum() + acc_b;
   if (!(sum == 0.0)) {
     return false;
   }
@@ -140,36 +142,42 @@ bool Solver<N, ME, MI>::valid(const ProblemType& p) const noexcept {
 }
 
 // Cholesky H = L Lᵀ (lower triangle of H), then J = L⁻ᵀ: column c of J is row c of L⁻¹.
+// Computed as H = L̃ D L̃ᵀ (L̃ unit lower triangular, L = L̃ D^½), so that the serial chain from one
+// pivot to the next holds a division but no square root; the N square roots are independent of
+// each other and overlap. L⁻¹ = D^-½ L̃⁻¹.
 template <int N, int ME, int MI>
 bool Solver<N, ME, MI>::factor(const ProblemType& p) noexcept {
   // N is a compile-time constant: unrolling the outer loops gives the triangular inner loops
   // constant trip counts, so the whole factorization becomes straight-line code.
-  double l[N][N];  // l[i][k], k ≤ i
-  double inv_diag[N];
+  double l[N][N];   // l[i][k] = L̃_ik, k < i
+  double ld[N][N];  // ld[i][k] = L̃_ik d_k
+  double inv_d[N], inv_sqrt_d[N];
 #pragma GCC unroll 64
   for (int j = 0; j < N; ++j) {
     double s = p.H(j, j);
 #pragma GCC unroll 64
     for (int k = 0; k < j; ++k) {
-      s -= l[j][k] * l[j][k];
+      s -= l[j][k] * ld[j][k];
     }
     if (!(s > kPivotTolerance * std::abs(p.H(j, j)))) {
       return false;  // also catches NaN
     }
-    const double d = std::sqrt(s);
-    l[j][j] = d;
-    inv_diag[j] = 1.0 / d;
+    inv_d[j] = 1.0 / s;
+    inv_sqrt_d[j] = 1.0 / std::sqrt(s);
 #pragma GCC unroll 64
     for (int i = j + 1; i < N; ++i) {
       double t = p.H(i, j);
 #pragma GCC unroll 64
       for (int k = 0; k < j; ++k) {
-        t -= l[i][k] * l[j][k];
+        t -= l[i][k] * ld[j][k];
       }
-      l[i][j] = t * inv_diag[j];
+      ld[i][j] = t;
+      l[i][j] = t * inv_d[j];
     }
   }
-  // L X = I column by column; X = L⁻¹ is lower triangular, X[i][k] goes to j_[i][k].
+  // L̃ X̃ = I column by column (X̃ unit lower triangular), then row i of L⁻¹ is row i of X̃ times
+  // d_i^-½; it goes to j_[i].
+  double x[N][N];
   for (int c = 0; c < N; ++c) {
     for (int k = 0; k < N; ++k) {
       j_[c][k] = 0.0;
@@ -177,15 +185,17 @@ bool Solver<N, ME, MI>::factor(const ProblemType& p) noexcept {
   }
 #pragma GCC unroll 64
   for (int k = 0; k < N; ++k) {
-    j_[k][k] = inv_diag[k];
+    x[k][k] = 1.0;
+    j_[k][k] = inv_sqrt_d[k];
 #pragma GCC unroll 64
     for (int i = k + 1; i < N; ++i) {
-      double t = 0.0;
+      double t = l[i][k];
 #pragma GCC unroll 64
-      for (int m = k; m < i; ++m) {
-        t += l[i][m] * j_[m][k];
+      for (int m = k + 1; m < i; ++m) {
+        t += l[i][m] * x[m][k];
       }
-      j_[i][k] = -t * inv_diag[i];
+      x[i][k] = -t;
+      j_[i][k] = -t * inv_sqrt_d[i];
     }
   }
   return true;
@@ -285,13 +295,7 @@ void Solver<N, ME, MI>::rotate_into_r(double* d, int q) noexcept {
     const double inv_h = 1.0 / h;
     const double c = a * inv_h, s = b * inv_h;
     d[j - 1] = h;
-    double* cj1 = j_[j - 1];
-    double* cj = j_[j];
-    for (int k = 0; k < N; ++k) {
-      const double t1 = cj1[k], t2 = cj[k];
-      cj1[k] = c * t1 + s * t2;
-      cj[k] = c * t2 - s * t1;
-    }
+    detail::rotate<N>(j_[j - 1], j_[j], c, s);
   }
 }
 
@@ -312,10 +316,88 @@ void Solver<N, ME, MI>::add_active(const double* d_in, int id, double u) noexcep
   for (int k = 0; k <= q; ++k) {
     r_[q][k] = d[k];
   }
+  r_inv_[q] = 1.0 / d[q];
   active_[q] = id;
   u_[q] = u;
   q_ = q + 1;
   mark(id, true);
+}
+
+// Enter the independent equalities (q_ = 0 before) with one Householder reflection each instead of
+// up to N-1 Givens rotations. The instruction count is about the same, but a row needs one square
+// root and one division instead of one of each per rotation, and those form the serial chain of
+// the set-up (README, "Measured"). D = Jᵀ Aeqᵀ once, then for each column e the reflection that
+// maps D[q.., e] onto e_q is applied to J's columns q.. and to the later columns of D (Jᵀ of the
+// later rows with the updated J). Dependent rows are skipped (checked for consistency after x is
+// known).
+template <int N, int ME, int MI>
+void Solver<N, ME, MI>::add_equalities(const ProblemType& p, double dep2) noexcept {
+  constexpr int kE = ME > 0 ? ME : 1;
+  double dcol[kE][N];
+  const int n_eq = p.n_eq;
+  if (n_eq > ME) {
+    __builtin_unreachable();  // checked by valid(); tells g++'s array-bounds check too
+  }
+  for (int e = 0; e < n_eq; ++e) {
+    normal_in_j(p, e, dcol[e]);
+  }
+  int q = 0;
+  for (int e = 0; e < n_eq; ++e) {
+    double* d = dcol[e];
+    double dd = 0.0, dz = 0.0;
+    for (int c = 0; c < q; ++c) {
+      dd += d[c] * d[c];
+    }
+    for (int c = q; c < N; ++c) {
+      dz += d[c] * d[c];
+    }
+    dd += dz;
+    if (!(q < N && dz > dep2 * dd)) {
+      skipped_eq_[n_skipped_eq_++] = e;
+      continue;
+    }
+    double beta = d[q];
+    if (q + 1 < N) {
+      // H = I - v vᵀ / (β(β - α)) with v = d[q..] - β e_q maps d[q..] to β e_q. β has the sign
+      // opposite to α = d[q], so β(β - α) = |d₂|² + |α||d₂| > 0 and v has no cancellation.
+      const double alpha = d[q];
+      const double norm = std::sqrt(dz);
+      beta = alpha > 0.0 ? -norm : norm;
+      const double scale = 1.0 / (beta * (beta - alpha));
+      // v is zero above q, so every loop below can have the fixed length N (straight-line SIMD
+      // code; the zeros leave J's columns 0..q-1 and D's rows 0..q-1 exactly as they are).
+      alignas(16) double v[N];
+#pragma GCC unroll 64
+      for (int c = 0; c < N; ++c) {
+        v[c] = c < q ? 0.0 : d[c];
+      }
+      v[q] = alpha - beta;
+      const detail::ConstVecMap<N> vv(v);
+      detail::Vec<N> w = detail::Vec<N>::Zero();
+#pragma GCC unroll 64
+      for (int c = 0; c < N; ++c) {
+        w += v[c] * detail::ConstVecMap<N>(j_[c]);
+      }
+      w *= scale;
+#pragma GCC unroll 64
+      for (int c = 0; c < N; ++c) {
+        detail::VecMap<N>{j_[c]} -= v[c] * w;
+      }
+      for (int e2 = e + 1; e2 < n_eq; ++e2) {
+        detail::VecMap<N> d2(dcol[e2]);
+        d2 -= (scale * vv.dot(d2)) * vv;
+      }
+    }
+    for (int k = 0; k < q; ++k) {
+      r_[q][k] = d[k];
+    }
+    r_[q][q] = beta;
+    r_inv_[q] = 1.0 / beta;
+    active_[q] = e;
+    u_[q] = 0.0;
+    ++q;
+  }
+  q_ = q;
 }
 
 // Remove the active constraint at `position` (never an equality): shift the later columns of R
@@ -349,14 +431,11 @@ void Solver<N, ME, MI>::drop_active(int position) noexcept {
         r_[k][j] = c * t1 + s * t2;
         r_[k][j + 1] = c * t2 - s * t1;
       }
-      double* cj = j_[j];
-      double* cj1 = j_[j + 1];
-      for (int k = 0; k < N; ++k) {
-        const double t1 = cj[k], t2 = cj1[k];
-        cj[k] = c * t1 + s * t2;
-        cj1[k] = c * t2 - s * t1;
-      }
+      detail::rotate<N>(j_[j], j_[j + 1], c, s);
     }
+  }
+  for (int j = position; j < q - 1; ++j) {
+    r_inv_[j] = 1.0 / r_[j][j];
   }
   q_ = q - 1;
 }
@@ -379,23 +458,19 @@ void Solver<N, ME, MI>::primal_dual_from_factor(const ProblemType& p) noexcept {
     for (int k = 0; k < i; ++k) {
       t -= r_[i][k] * w[k];
     }
-    w[i] = t / r_[i][i];
+    w[i] = t * r_inv_[i];
   }
-  for (int k = 0; k < N; ++k) {
-    x_[k] = 0.0;
-  }
+  detail::Vec<N> x = detail::Vec<N>::Zero();
   for (int c = 0; c < N; ++c) {
-    const double coef = c < q ? w[c] : -v[c];
-    for (int k = 0; k < N; ++k) {
-      x_[k] += coef * j_[c][k];
-    }
+    x += (c < q ? w[c] : -v[c]) * detail::ConstVecMap<N>(j_[c]);
   }
+  detail::VecMap<N>{x_} = x;
   for (int i = q - 1; i >= 0; --i) {
     double t = w[i] + v[i];
     for (int k = i + 1; k < q; ++k) {
       t -= r_[k][i] * u_[k];
     }
-    u_[i] = t / r_[i][i];
+    u_[i] = t * r_inv_[i];
   }
 }
 
@@ -517,22 +592,8 @@ const typename Solver<N, ME, MI>::ResultType& Solver<N, ME, MI>::solve(
 
   // Set-up: equalities, then (warm start) the previous active inequalities, enter the factorization
   // as long as they are linearly independent. At most N adds, each O(N²).
+  add_equalities(p, dep2);
   double d[N];
-  for (int e = 0; e < p.n_eq; ++e) {
-    normal_in_j(p, e, d);
-    double dd = 0.0, dz = 0.0;
-    for (int c = 0; c < N; ++c) {
-      dd += d[c] * d[c];
-      if (c >= q_) {
-        dz += d[c] * d[c];
-      }
-    }
-    if (q_ < N && dz > dep2 * dd) {
-      add_active(d, e, 0.0);
-    } else {
-      skipped_eq_[n_skipped_eq_++] = e;
-    }
-  }
   q_eq_ = q_;
   if (settings.warm_start) {
     for (int w = 0; w < n_warm_ && q_ < N; ++w) {
@@ -582,7 +643,7 @@ const typename Solver<N, ME, MI>::ResultType& Solver<N, ME, MI>::solve(
   }
 
   int iterations = 0;
-  double z[N], r[N] = {};
+  double r[N] = {};
   for (;;) {
     // Most violated inactive constraint. Infinite sides give +inf slack and are never chosen.
     int p_id = -1;
@@ -645,7 +706,7 @@ const typename Solver<N, ME, MI>::ResultType& Solver<N, ME, MI>::solve(
         for (int k = i + 1; k < q; ++k) {
           t -= r_[k][i] * r[k];
         }
-        r[i] = t / r_[i][i];
+        r[i] = t * r_inv_[i];
       }
       double t1 = kInf;
       int block = -1;
@@ -665,18 +726,11 @@ const typename Solver<N, ME, MI>::ResultType& Solver<N, ME, MI>::solve(
       const double t2 = independent ? -sp / dz : kInf;
       const double t = t2 <= t1 ? t2 : t1;
       if (independent) {
-        for (int k = 0; k < N; ++k) {
-          z[k] = 0.0;
-        }
+        detail::Vec<N> z = detail::Vec<N>::Zero();
         for (int c = q; c < N; ++c) {
-          const double dc = d[c];
-          for (int k = 0; k < N; ++k) {
-            z[k] += dc * j_[c][k];
-          }
+          z += d[c] * detail::ConstVecMap<N>(j_[c]);
         }
-        for (int k = 0; k < N; ++k) {
-          x_[k] += t * z[k];
-        }
+        detail::VecMap<N>{x_} += t * z;
         sp += t * dz;
       }
       for (int j = 0; j < q_eq_; ++j) {
