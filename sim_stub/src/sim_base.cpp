@@ -14,29 +14,25 @@ static_assert(hal::kWheelCount == control::kWheels);
 SimBase::SimBase(Simulator& sim) noexcept
     : sim_(sim),
       rng_(device_seed(sim.config().seed, kBaseStream)),
-      watchdog_(sim.config().drive_command_timeout_ns) {}
+      drive_(sim.config().drive_command_timeout_ns) {}
 
-void SimBase::poll_watchdog() noexcept {
-  if (status_.enabled && watchdog_.expired(sim_.time_ns())) {
-    set_drive_faults(hal::kFaultCommTimeout);
-  }
+void SimBase::stop() noexcept {
+  sim_.set_base_command(control::BaseTwist::Zero());
 }
 
 hal::IoResult SimBase::enable(bool on) noexcept {
-  status_.enabled = on;
-  watchdog_.kick(sim_.time_ns());
+  drive_.enable(on, sim_.time_ns());
   if (!on) {
-    sim_.set_base_command(control::BaseTwist::Zero());
+    stop();
   }
   return hal::IoResult::ok;
 }
 
 hal::IoResult SimBase::read(hal::BaseFeedback& out) noexcept {
-  poll_watchdog();
-  if (dropout_ > 0) {
-    --dropout_;
-    ++status_.missed_replies;
-    ++status_.total_missed_replies;
+  if (drive_.poll(sim_.time_ns())) {
+    stop();
+  }
+  if (drive_.read_dropped()) {
     out = last_;
     out.fresh = false;
     return hal::IoResult::stale;
@@ -69,37 +65,33 @@ hal::IoResult SimBase::read(hal::BaseFeedback& out) noexcept {
   out.wz = twist.z();
   out.fresh = true;
   last_ = out;
-  status_.missed_replies = 0;
-  return status_.faults != hal::kFaultNone ? hal::IoResult::fault : hal::IoResult::ok;
+  return drive_.faulted() ? hal::IoResult::fault : hal::IoResult::ok;
 }
 
 hal::IoResult SimBase::write_twist(double vx, double vy, double wz) noexcept {
   if (!std::isfinite(vx) || !std::isfinite(vy) || !std::isfinite(wz)) {
     return hal::IoResult::rejected;
   }
-  poll_watchdog();
-  if (status_.faults != hal::kFaultNone) {
-    sim_.set_base_command(control::BaseTwist::Zero());
-    return hal::IoResult::fault;
+  if (drive_.poll(sim_.time_ns())) {
+    stop();
   }
-  if (!status_.enabled) {
-    return hal::IoResult::not_enabled;
+  const hal::IoResult accepted = drive_.accept_setpoint(sim_.time_ns());
+  if (accepted != hal::IoResult::ok) {
+    return accepted;
   }
-  watchdog_.kick(sim_.time_ns());
   sim_.set_base_command(control::BaseTwist(vx, vy, wz));
   return hal::IoResult::ok;
 }
 
 hal::IoResult SimBase::reset_faults() noexcept {
-  status_.faults = hal::kFaultNone;
-  watchdog_.kick(sim_.time_ns());
+  drive_.reset_faults(sim_.time_ns());
   return hal::IoResult::ok;
 }
 
 void SimBase::set_drive_faults(std::uint32_t flags) noexcept {
-  status_.faults |= flags;
-  if (status_.faults != hal::kFaultNone) {
-    sim_.set_base_command(control::BaseTwist::Zero());
+  drive_.add_faults(flags);
+  if (drive_.faulted()) {
+    stop();
   }
 }
 

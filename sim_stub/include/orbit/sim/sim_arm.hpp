@@ -8,7 +8,7 @@
 //    set the drives stop (command 0, decelerating through the lag and acceleration limit as a
 //    drive's stop ramp would), write_velocity returns fault, read returns fault (with fresh
 //    feedback). Latched until reset_faults().
-//  - SimConfig::drive_command_timeout_ns > 0: the drive watchdog (drive_watchdog.hpp); an
+//  - SimConfig::drive_command_timeout_ns > 0: the drive watchdog (drive_state.hpp); an
 //    enabled arm without an accepted write_velocity for that long latches kFaultCommTimeout as
 //    if set_drive_faults had been called.
 //  - freeze_joint(j, on): joint j jams (holds its position, velocity 0), silently: the drive
@@ -18,7 +18,7 @@
 #include <cstdint>
 
 #include "orbit/hal/arm.hpp"
-#include "orbit/sim/drive_watchdog.hpp"
+#include "orbit/sim/drive_state.hpp"
 #include "orbit/sim/rng.hpp"
 #include "orbit/sim/simulator.hpp"
 
@@ -31,22 +31,20 @@ class SimArm final : public hal::Arm {
   hal::IoResult enable(bool on) noexcept override;
   hal::IoResult read(hal::ArmFeedback& out) noexcept override;
   hal::IoResult write_velocity(const std::array<double, hal::kArmJointCount>& qd) noexcept override;
-  hal::DeviceStatus status() const noexcept override { return status_; }
+  hal::DeviceStatus status() const noexcept override { return drive_.status(); }
   hal::IoResult reset_faults() noexcept override;
 
-  void drop_feedback(int cycles) noexcept { dropout_ = cycles > 0 ? cycles : 0; }
+  void drop_feedback(int cycles) noexcept { drive_.drop_feedback(cycles); }
   void set_drive_faults(std::uint32_t flags) noexcept;
   void freeze_joint(int joint, bool on) noexcept { sim_.freeze_joint(joint, on); }
 
  private:
-  void poll_watchdog() noexcept;
+  void stop() noexcept;
 
   Simulator& sim_;
   Rng rng_;
-  DriveWatchdog watchdog_;
-  hal::DeviceStatus status_{};
+  SimDriveState drive_;
   hal::ArmFeedback last_{};
-  int dropout_ = 0;
 };
 
 }  // namespace orbit::sim

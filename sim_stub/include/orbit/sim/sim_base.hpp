@@ -13,7 +13,7 @@
 #include <cstdint>
 
 #include "orbit/hal/base.hpp"
-#include "orbit/sim/drive_watchdog.hpp"
+#include "orbit/sim/drive_state.hpp"
 #include "orbit/sim/rng.hpp"
 #include "orbit/sim/simulator.hpp"
 
@@ -26,21 +26,19 @@ class SimBase final : public hal::Base {
   hal::IoResult enable(bool on) noexcept override;
   hal::IoResult read(hal::BaseFeedback& out) noexcept override;
   hal::IoResult write_twist(double vx, double vy, double wz) noexcept override;
-  hal::DeviceStatus status() const noexcept override { return status_; }
+  hal::DeviceStatus status() const noexcept override { return drive_.status(); }
   hal::IoResult reset_faults() noexcept override;
 
-  void drop_feedback(int cycles) noexcept { dropout_ = cycles > 0 ? cycles : 0; }
+  void drop_feedback(int cycles) noexcept { drive_.drop_feedback(cycles); }
   void set_drive_faults(std::uint32_t flags) noexcept;
 
  private:
-  void poll_watchdog() noexcept;
+  void stop() noexcept;
 
   Simulator& sim_;
   Rng rng_;
-  DriveWatchdog watchdog_;
-  hal::DeviceStatus status_{};
+  SimDriveState drive_;
   hal::BaseFeedback last_{};
-  int dropout_ = 0;
 };
 
 }  // namespace orbit::sim
