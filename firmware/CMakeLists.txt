@@ -2,6 +2,7 @@
 add_library(orbit_fw STATIC
   src/robot_description.cpp
   src/config.cpp
+  src/yaml_values.cpp
   src/cli.cpp
   src/sim_setup.cpp
   src/demo.cpp

@@ -5,6 +5,8 @@
 // parse each scalar strictly, report the first problem as "file:line: key.path: what is wrong".
 #include "orbit/fw/config.hpp"
 
+#include "orbit/fw/yaml_values.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
@@ -21,25 +23,9 @@
 namespace orbit::fw {
 namespace {
 
-using C = OrbitdConfig;
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using namespace yaml_values;  // ranges and node wording shared with the other loader
 
-// An interval with open or closed ends; ±inf for "no bound".
-struct Range {
-  double lo = -kInf;
-  double hi = kInf;
-  bool lo_open = false;
-  bool hi_open = false;
-};
-constexpr Range positive(double hi = kInf) {
-  return {0.0, hi, true, false};
-}
-constexpr Range non_negative(double hi = kInf) {
-  return {0.0, hi, false, false};
-}
-constexpr Range closed(double lo, double hi) {
-  return {lo, hi, false, false};
-}
+using C = OrbitdConfig;
 
 using SetReal = void (*)(C&, double);
 using SetInt = void (*)(C&, std::int64_t);
@@ -180,32 +166,6 @@ std::string_view symbol(Op op) {
   return "?";
 }
 
-std::string fmt(double v) {
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
-
-std::string describe(const Range& r) {
-  if (r.lo == -kInf && r.hi == kInf) {
-    return "any number";
-  }
-  if (r.hi == kInf) {
-    return std::string(r.lo_open ? "> " : ">= ") + fmt(r.lo);
-  }
-  if (r.lo == -kInf) {
-    return std::string(r.hi_open ? "< " : "<= ") + fmt(r.hi);
-  }
-  return std::string("in ") + (r.lo_open ? "(" : "[") + fmt(r.lo) + ", " + fmt(r.hi) +
-         (r.hi_open ? ")" : "]");
-}
-
-bool contains(const Range& r, double v) {
-  const bool lo_ok = r.lo_open ? v > r.lo : v >= r.lo;
-  const bool hi_ok = r.hi_open ? v < r.hi : v <= r.hi;
-  return lo_ok && hi_ok;
-}
-
 // Reports problems with the file name and 1-based line baked in.
 class Reporter {
  public:
@@ -229,34 +189,6 @@ struct Found {
   YAML::Node value;
   int line = 0;
 };
-
-std::string kind_of(const YAML::Node& n) {
-  if (n.IsMap()) {
-    return "a mapping";
-  }
-  if (n.IsSequence()) {
-    return "a sequence";
-  }
-  if (n.IsNull()) {
-    return "no value";
-  }
-  if (n.Tag() == "!") {
-    return "the quoted string \"" + n.Scalar() + "\"";
-  }
-  return "'" + n.Scalar() + "'";
-}
-
-bool plain_scalar(const YAML::Node& n) {
-  return n.IsScalar() && n.Tag() != "!";
-}
-
-// YAML 1.2 core-schema spellings of non-finite floats, which from_chars does not know.
-bool yaml_non_finite(std::string_view s) {
-  static const std::set<std::string_view> kSpellings = {
-      ".inf",  ".Inf", ".INF", "+.inf", "+.Inf", "+.INF", "-.inf", "-.Inf",
-      "-.INF", ".nan", ".NaN", ".NAN",  "inf",   "-inf",  "nan",   "+inf"};
-  return kSpellings.count(s) != 0;
-}
 
 double parse_real(const Reporter& rep, const Found& f, std::string_view key) {
   if (!plain_scalar(f.value)) {

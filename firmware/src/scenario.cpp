@@ -21,6 +21,7 @@
 #include <system_error>
 #include <utility>
 
+#include "orbit/fw/yaml_values.hpp"
 #include "orbit/sim/scene.hpp"
 
 namespace orbit::fw {
@@ -91,26 +92,11 @@ std::int64_t cycle_count(double duration, double period) noexcept {
 
 namespace {
 
+using namespace yaml_values;  // ranges and node wording shared with the other loader
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr std::string_view kDocument = "<document>";
-
-// An interval with open or closed ends; ±inf for "no bound".
-struct Range {
-  double lo = -kInf;
-  double hi = kInf;
-  bool lo_open = false;
-  bool hi_open = false;
-};
-constexpr Range positive(double hi = kInf) {
-  return {0.0, hi, true, false};
-}
-constexpr Range non_negative(double hi = kInf) {
-  return {0.0, hi, false, false};
-}
-constexpr Range closed(double lo, double hi) {
-  return {lo, hi, false, false};
-}
 
 // Sanity bounds, not tuning advice (README: "ranges").
 constexpr Range kDuration = positive(86400.0);      // s
@@ -122,32 +108,6 @@ constexpr Range kRadius = positive(10.0);           // m
 constexpr Range kHeight = positive(100.0);          // m
 constexpr Range kTime = non_negative(86400.0);      // s, from the start of the run
 constexpr Range kSinePeriod = positive(86400.0);    // s
-
-bool contains(const Range& r, double v) {
-  const bool lo_ok = r.lo_open ? v > r.lo : v >= r.lo;
-  const bool hi_ok = r.hi_open ? v < r.hi : v <= r.hi;
-  return lo_ok && hi_ok;
-}
-
-std::string fmt(double v) {
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
-
-std::string describe(const Range& r) {
-  if (r.lo == -kInf && r.hi == kInf) {
-    return "any number";
-  }
-  if (r.hi == kInf) {
-    return std::string(r.lo_open ? "> " : ">= ") + fmt(r.lo);
-  }
-  if (r.lo == -kInf) {
-    return std::string(r.hi_open ? "< " : "<= ") + fmt(r.hi);
-  }
-  return std::string("in ") + (r.lo_open ? "(" : "[") + fmt(r.lo) + ", " + fmt(r.hi) +
-         (r.hi_open ? ")" : "]");
-}
 
 // One value of the file: its node, its dotted key path and the 1-based line of its key (of the
 // item itself inside a sequence). Every failure goes through fail() so the format is one.
@@ -170,26 +130,6 @@ struct Entry {
     return Entry{file, n, path + "[" + std::to_string(i) + "]", n.Mark().line + 1};
   }
 };
-
-std::string kind_of(const YAML::Node& n) {
-  if (n.IsMap()) {
-    return "a mapping";
-  }
-  if (n.IsSequence()) {
-    return "a sequence";
-  }
-  if (n.IsNull()) {
-    return "no value";
-  }
-  if (n.Tag() == "!") {
-    return "the quoted string \"" + n.Scalar() + "\"";
-  }
-  return "'" + n.Scalar() + "'";
-}
-
-bool plain_scalar(const YAML::Node& n) {
-  return n.IsScalar() && n.Tag() != "!";
-}
 
 // A mapping whose keys have been checked against the ones it may hold.
 class Map {
@@ -232,14 +172,6 @@ class Map {
   Entry self_;
   std::map<std::string, Entry> entries_;
 };
-
-// YAML 1.2 core-schema spellings of non-finite floats, which from_chars does not know.
-bool yaml_non_finite(std::string_view s) {
-  static const std::set<std::string_view> kSpellings = {
-      ".inf",  ".Inf", ".INF", "+.inf", "+.Inf", "+.INF", "-.inf", "-.Inf",
-      "-.INF", ".nan", ".NaN", ".NAN",  "inf",   "-inf",  "nan",   "+inf"};
-  return kSpellings.count(s) != 0;
-}
 
 double real(const Entry& e, const Range& r) {
   if (!plain_scalar(e.node)) {
