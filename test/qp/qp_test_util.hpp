@@ -5,40 +5,14 @@
 #include <cmath>
 #include <random>
 
-#include "orbit/control/qp/bench_family.hpp"
+#include "orbit/control/qp/bench_problem.hpp"
 #include "orbit/control/qp/solver.hpp"
 
 namespace orbit::control::qp::testing {
 
-using BenchQp = Problem<bench::kN, bench::kMaxEq, bench::kMaxIn>;
+using bench::BenchQp;
+using bench::to_problem;
 using BenchSolver = Solver<bench::kN, bench::kMaxEq, bench::kMaxIn>;
-
-// The family's one-sided rows Ain x ≤ bin become lower = -inf, upper = bin.
-inline void to_problem(const bench::BenchProblem& b, BenchQp& p) {
-  p.n_eq = b.neq;
-  p.n_in = b.nin;
-  for (int i = 0; i < bench::kN; ++i) {
-    for (int j = 0; j < bench::kN; ++j) {
-      p.H(i, j) = b.H[i * bench::kN + j];
-    }
-    p.f(i) = b.f[i];
-    p.lb(i) = b.lb[i];
-    p.ub(i) = b.ub[i];
-  }
-  for (int r = 0; r < b.neq; ++r) {
-    for (int k = 0; k < bench::kN; ++k) {
-      p.Aeq(r, k) = b.Aeq[r * bench::kN + k];
-    }
-    p.beq(r) = b.beq[r];
-  }
-  for (int r = 0; r < b.nin; ++r) {
-    for (int k = 0; k < bench::kN; ++k) {
-      p.A(r, k) = b.Ain[r * bench::kN + k];
-    }
-    p.lower(r) = -kInf;
-    p.upper(r) = b.bin[r];
-  }
-}
 
 // Scaled KKT residuals; each is dimensionless and should be ~1e-15 for an exact solve.
 struct Kkt {

@@ -22,6 +22,7 @@ namespace {
 
 namespace cq = control::qp;
 namespace bench = control::qp::bench;
+using bench::to_problem;
 using Clock = std::chrono::steady_clock;
 
 struct Summary {
@@ -32,32 +33,6 @@ struct Summary {
   double max_violation = 0;
   int not_optimal = 0;
 };
-
-void to_problem(const bench::BenchProblem& b, BenchQp& p) {
-  p.n_eq = b.neq;
-  p.n_in = b.nin;
-  for (int i = 0; i < bench::kN; ++i) {
-    for (int j = 0; j < bench::kN; ++j) {
-      p.H(i, j) = b.H[i * bench::kN + j];
-    }
-    p.f(i) = b.f[i];
-    p.lb(i) = b.lb[i];
-    p.ub(i) = b.ub[i];
-  }
-  for (int r = 0; r < b.neq; ++r) {
-    for (int k = 0; k < bench::kN; ++k) {
-      p.Aeq(r, k) = b.Aeq[r * bench::kN + k];
-    }
-    p.beq(r) = b.beq[r];
-  }
-  for (int r = 0; r < b.nin; ++r) {
-    for (int k = 0; k < bench::kN; ++k) {
-      p.A(r, k) = b.Ain[r * bench::kN + k];
-    }
-    p.lower(r) = -cq::kInf;
-    p.upper(r) = b.bin[r];
-  }
-}
 
 double violation(const BenchQp& p, const BenchSolver::ResultType& r) {
   double v = 0.0;

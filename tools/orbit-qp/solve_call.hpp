@@ -3,13 +3,12 @@
 // counts instructions inside the solve calls only (control/qp/README.md).
 #pragma once
 
-#include "orbit/control/qp/bench_family.hpp"
+#include "orbit/control/qp/bench_problem.hpp"
 #include "orbit/control/qp/solver.hpp"
 
 namespace orbit::tools::qp {
 
-using BenchQp = control::qp::Problem<control::qp::bench::kN, control::qp::bench::kMaxEq,
-                                     control::qp::bench::kMaxIn>;
+using control::qp::bench::BenchQp;
 using BenchSolver = control::qp::Solver<control::qp::bench::kN, control::qp::bench::kMaxEq,
                                         control::qp::bench::kMaxIn>;
 
