@@ -20,6 +20,7 @@ target_sources(orbit_control PRIVATE
 
 # The controller: bounds, task builders, the whole-body QP (DESIGN §4).
 target_sources(orbit_control PRIVATE
+  src/brake.cpp
   src/command_bounds.cpp
   src/orbit_controller.cpp
   src/whole_body_controller.cpp

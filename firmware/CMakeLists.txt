@@ -29,6 +29,7 @@ target_sources(orbit_fw PRIVATE
 target_sources(orbit_fw PRIVATE
   src/cycle.cpp
   src/scan_obstacles.cpp
+  src/supervisor.cpp
 )
 target_sources(orbit_fw PRIVATE
   src/controller_setup.cpp

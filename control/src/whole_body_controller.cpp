@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "orbit/control/brake.hpp"
 #include "orbit/control/configuration_check.hpp"
 #include "orbit/control/mecanum.hpp"
 #include "orbit/control/safety_rows.hpp"
@@ -227,13 +228,7 @@ bool WholeBodyController::solve_prepared() noexcept {
 }
 
 void WholeBodyController::brake() noexcept {
-  ControlVector a_max;
-  a_max << params_.arm_acceleration_limit, params_.base_acceleration_limit;
-  for (int i = 0; i < kDofs; ++i) {
-    const double step = a_max(i) * params_.period;
-    out_.u(i) =
-        u_prev_(i) > 0.0 ? std::max(0.0, u_prev_(i) - step) : std::min(0.0, u_prev_(i) + step);
-  }
+  out_.u = brake_step(params_, model_.base, u_prev_);
 }
 
 void WholeBodyController::report_active(const CommandBounds& bounds) noexcept {

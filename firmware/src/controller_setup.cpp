@@ -1,5 +1,8 @@
 #include "orbit/fw/controller_setup.hpp"
 
+#include <cmath>
+#include <cstdint>
+
 namespace orbit::fw {
 
 control::ControllerParams controller_params_from(const OrbitdConfig& cfg,
@@ -49,6 +52,16 @@ control::ControllerParams controller_params_from(const OrbitdConfig& cfg,
   p.altitude_points[1] = model.arm.link5_to_palm * Eigen::Vector3d(0.0, 0.0, 0.09);
   p.altitude_point_count = 2;
   return p;
+}
+
+SupervisorLimits supervisor_limits_from(const OrbitdConfig& cfg) {
+  auto ns = [](double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); };
+  SupervisorLimits l;
+  l.operator_timeout_ns = ns(cfg.timeouts.operator_command);
+  l.range_stale_timeout_ns = ns(cfg.timeouts.range_sensor_stale);
+  l.drive_missed_cycles = cfg.timeouts.drive_missed_cycles;
+  l.overrun_fault_count = cfg.loop.overrun_fault_count;
+  return l;
 }
 
 }  // namespace orbit::fw

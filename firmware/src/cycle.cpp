@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "orbit/control/brake.hpp"
 #include "orbit/control/configuration_check.hpp"
 #include "orbit/control/task_rows.hpp"
 
@@ -16,6 +17,30 @@ std::int64_t wall_ns() noexcept {
       .count();
 }
 
+// A reading the estimator may use: a sane layout and no ray that claims a measurement it does not
+// have (a driver passing NaN through). Rays without a return or out of range are normal and
+// simply carry no obstacle; a NaN poisons the whole reading, since its neighbours cannot be
+// trusted either.
+bool usable(const hal::RangeReading& r) noexcept {
+  if (r.count < 0 || r.count > hal::kMaxRangeRays || !std::isfinite(r.min_range) ||
+      !std::isfinite(r.max_range)) {
+    return false;
+  }
+  for (int i = 0; i < r.count; ++i) {
+    const hal::RangeRay& ray = r.rays[static_cast<std::size_t>(i)];
+    if (ray.valid &&
+        !(std::isfinite(ray.range) && std::isfinite(ray.azimuth) && std::isfinite(ray.elevation))) {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool fresh_feedback(hal::IoResult r, bool fresh) noexcept {
+  // A drive that reports a fault still reports where it is.
+  return (r == hal::IoResult::ok || r == hal::IoResult::fault) && fresh;
+}
+
 }  // namespace
 
 Cycle::Cycle(const control::RobotModel& model, const control::ControllerParams& params,
@@ -24,7 +49,8 @@ Cycle::Cycle(const control::RobotModel& model, const control::ControllerParams& 
       params_(params),
       dev_(devices),
       options_(options),
-      controller_(model_, params_) {}
+      controller_(model_, params_),
+      supervisor_(options.supervisor) {}
 
 bool Cycle::start() noexcept {
   if (dev_.arm.enable(true) != hal::IoResult::ok || dev_.base.enable(true) != hal::IoResult::ok) {
@@ -40,7 +66,16 @@ bool Cycle::start() noexcept {
   u_.setZero();
   u_prev_.setZero();
   cycle_ = 0;
+  // Range sensors get their timeout from the start, not from the epoch.
+  last_usable_scan_ns_ = dev_.clock.now_ns();
+  last_usable_wrist_ns_ = last_usable_scan_ns_;
+  supervisor_.started();
   return true;
+}
+
+bool Cycle::stopped() const noexcept {
+  return loop_.stop_requested && (supervisor_.state() == SupervisorState::idle ||
+                                  supervisor_.state() == SupervisorState::fault);
 }
 
 void Cycle::stop() noexcept {
@@ -51,10 +86,21 @@ void Cycle::stop() noexcept {
 }
 
 void Cycle::sample() noexcept {
-  arm_fresh_ = dev_.arm.read(arm_fb_) == hal::IoResult::ok && arm_fb_.fresh;
-  base_fresh_ = dev_.base.read(base_fb_) == hal::IoResult::ok && base_fb_.fresh;
-  scan_fresh_ = dev_.scanner.read(scan_) == hal::IoResult::ok;
-  dev_.wrist.read(wrist_);  // the object estimator (range sensing issue) consumes it
+  const hal::IoResult arm = dev_.arm.read(arm_fb_);
+  const hal::IoResult base = dev_.base.read(base_fb_);
+  arm_fresh_ = fresh_feedback(arm, arm_fb_.fresh);
+  base_fresh_ = fresh_feedback(base, base_fb_.fresh);
+  drive_faults_ = dev_.arm.status().faults | dev_.base.status().faults;
+  drive_reported_fault_ = arm == hal::IoResult::fault || base == hal::IoResult::fault;
+  scan_fresh_ = dev_.scanner.read(scan_) == hal::IoResult::ok && usable(scan_);
+  if (scan_fresh_) {
+    last_usable_scan_ns_ = scan_.stamp_ns;
+  }
+  // The object estimator (range sensing issue) consumes the wrist reading; its freshness already
+  // counts here, since orbiting on a frozen object estimate is safe only for so long.
+  if (dev_.wrist.read(wrist_) == hal::IoResult::ok && usable(wrist_)) {
+    last_usable_wrist_ns_ = wrist_.stamp_ns;
+  }
 }
 
 void Cycle::estimate() noexcept {
@@ -67,6 +113,9 @@ void Cycle::estimate() noexcept {
   if (base_fresh_) {
     state_.base = {base_fb_.x, base_fb_.y, base_fb_.theta};
   }
+  const auto q_check =
+      control::check_arm_configuration(model_.arm, state_.q, options_.configuration_tolerance);
+  configuration_ok_ = q_check.ok() && control::base_pose_valid(state_.base);
   if (scan_fresh_) {
     // Obstacle points are world-fixed: a scan stays valid as the base moves on.
     scan_to_obstacles(scan_, model_, state_.base, obstacles_);
@@ -109,39 +158,55 @@ void Cycle::control() noexcept {
         obstacles_.points[static_cast<std::size_t>(i)];
   }
   input_.obstacle_count = n;
-  const control::ControlOutput& out = controller_.step(state_, input_);
-  u_ = out.u;
-}
-
-void Cycle::brake(control::ControlVector& u) const noexcept {
-  control::ControlVector a_max;
-  a_max << params_.arm_acceleration_limit, params_.base_acceleration_limit;
-  for (int i = 0; i < control::kDofs; ++i) {
-    const double step = a_max(i) * params_.period;
-    u(i) = u_prev_(i) > 0.0 ? std::max(0.0, u_prev_(i) - step) : std::min(0.0, u_prev_(i) + step);
+  if (!configuration_ok_) {
+    // Kinematics of a NaN or impossible q mean nothing: the supervisor faults this cycle.
+    u_.setZero();
+    return;
   }
+  u_ = controller_.step(state_, input_).u;
 }
 
 void Cycle::supervise() noexcept {
-  stop_reasons_ = kStopNone;
-  if (!record_.command.engaged) {
-    stop_reasons_ |= kStopOperator;
+  const control::ControlOutput& out = controller_.step_output();
+  SupervisorInputs in;
+  in.now_ns = record_.t_ns;
+  in.operator_engaged = record_.command.engaged;
+  in.command_stamp_ns = record_.command.stamp_ns;
+  in.mode = record_.command.mode;
+  in.reset_requested = record_.command.reset_faults;
+  in.arm_fresh = arm_fresh_;
+  in.base_fresh = base_fresh_;
+  in.drive_faults = drive_faults_ | (drive_reported_fault_ ? hal::kFaultEmergencyStop : 0u);
+  in.last_usable_range_ns = std::min(last_usable_scan_ns_, last_usable_wrist_ns_);
+  in.configuration_ok = configuration_ok_;
+  in.controller_fallback = configuration_ok_ && (out.fallback || !u_.allFinite());
+  in.qp_iteration_capped = configuration_ok_ && out.status == control::qp::Status::iteration_limit;
+  in.overrun_streak = loop_.overrun_streak;
+  in.stop_requested = loop_.stop_requested;
+  in.at_rest = (u_prev_.array() == 0.0).all();
+  decision_ = supervisor_.update(in);
+  switch (decision_.action) {
+    case SupervisorAction::follow:
+      break;
+    case SupervisorAction::brake:
+      u_ = control::brake_step(params_, model_.base, u_prev_);
+      controller_.set_applied_command(u_);
+      break;
+    case SupervisorAction::zero:
+      u_.setZero();
+      controller_.set_applied_command(u_);
+      break;
   }
-  if (!arm_fresh_ || !base_fresh_) {
-    stop_reasons_ |= kStopFeedback;
+  if (decision_.reset_drives) {
+    reset_drives();
   }
-  const auto q_check =
-      control::check_arm_configuration(model_.arm, state_.q, options_.configuration_tolerance);
-  if (!q_check.ok() || !control::base_pose_valid(state_.base)) {
-    stop_reasons_ |= kStopConfiguration;
-  }
-  if (controller_.step_output().fallback || !u_.allFinite()) {
-    stop_reasons_ |= kStopController;
-  }
-  if (stop_reasons_ != kStopNone) {
-    brake(u_);
-    controller_.set_applied_command(u_);
-  }
+}
+
+void Cycle::reset_drives() noexcept {
+  dev_.arm.reset_faults();
+  dev_.base.reset_faults();
+  dev_.arm.enable(true);
+  dev_.base.enable(true);
 }
 
 void Cycle::actuate() noexcept {
@@ -161,7 +226,12 @@ void Cycle::fill_record() noexcept {
   record_.state = state_;
   record_.control = controller_.step_output();
   record_.u = u_;
-  record_.stop_reasons = stop_reasons_;
+  record_.stop_reasons = decision_.stop_reasons;
+  record_.supervisor_state = supervisor_.state();
+  record_.fault_causes = supervisor_.fault_causes();
+  record_.drive_faults = drive_faults_;
+  record_.counters = supervisor_.counters();
+  record_.loop = loop_;
   record_.pivot_w = options_.pivot_w;
   record_.camera_altitude = ks.T_w_e.translation().z();
   record_.view_error = control::view_error(ks, options_.pivot_w);
@@ -170,7 +240,8 @@ void Cycle::fill_record() noexcept {
   record_.obstacle_count = obstacles_.count;
 }
 
-void Cycle::step() noexcept {
+void Cycle::step(const LoopStatus& loop) noexcept {
+  loop_ = loop;
   record_.t_ns = dev_.clock.now_ns();
   std::int64_t t0 = wall_ns();
   auto lap = [&](Phase phase) {

@@ -159,12 +159,13 @@ control::ControllerParams scenario_params(const OrbitdConfig& cfg, const control
 }
 
 // The scene is known, as V-REP's was for the paper: the obstacles and the object's footprint.
-CycleOptions known_scene(const Scenario& sc, const sim::Scene& scene) {
+CycleOptions known_scene(const OrbitdConfig& cfg, const Scenario& sc, const sim::Scene& scene) {
   if (static_cast<int>(sc.cylinders.size() + sc.points.size()) > kMaxKnownObstacles) {
     throw ConfigError(sc.source + ": scene: more than " + std::to_string(kMaxKnownObstacles) +
                       " obstacles");
   }
   CycleOptions options;
+  options.supervisor = supervisor_limits_from(cfg);
   options.pivot_w = sc.cube_center;
   options.pivot_known = true;
   for (int i = 0; i < scene.cylinder_count(); ++i) {
@@ -192,7 +193,7 @@ sim::SimConfig scenario_sim_config(const OrbitdConfig& cfg, const Scenario& sc) 
 }  // namespace
 
 LockstepRig::LockstepRig(const OrbitdConfig& cfg, const control::RobotModel& model,
-                         const Scenario& sc)
+                         const Scenario& sc, OperatorSource* operator_source)
     : model_(model),
       params_(scenario_params(cfg, model, sc)),
       simulator_(model, scenario_sim_config(cfg, sc), scene_from(sc)),
@@ -205,9 +206,10 @@ LockstepRig::LockstepRig(const OrbitdConfig& cfg, const control::RobotModel& mod
       period_ns_(static_cast<std::int64_t>(std::llround(sc.period * 1e9))),
       cycles_(cycle_count(sc.duration, sc.period)),
       t0_ns_(clock_.now_ns()) {
+  OperatorSource& op = operator_source != nullptr ? *operator_source : operator_;
   cycle_ = std::make_unique<Cycle>(model_, params_,
-                                   CycleDevices{arm_, base_, wrist_, scanner_, clock_, operator_},
-                                   known_scene(sc, simulator_.scene()));
+                                   CycleDevices{arm_, base_, wrist_, scanner_, clock_, op},
+                                   known_scene(cfg, sc, simulator_.scene()));
   if (!cycle_->start()) {
     throw ConfigError(sc.source + ": the simulated drives did not start");
   }

@@ -4,10 +4,14 @@
 #include "orbit/control/controller_params.hpp"
 #include "orbit/control/robot_model.hpp"
 #include "orbit/fw/config.hpp"
+#include "orbit/fw/supervisor.hpp"
 
 namespace orbit::fw {
 
 control::ControllerParams controller_params_from(const OrbitdConfig& cfg,
                                                  const control::RobotModel& model);
+
+// The fault table's timeouts and thresholds (config `timeouts`, `loop.overrun_fault_count`).
+SupervisorLimits supervisor_limits_from(const OrbitdConfig& cfg);
 
 }  // namespace orbit::fw

@@ -9,7 +9,9 @@
 
 #include "orbit/control/whole_body_controller.hpp"
 #include "orbit/fw/operator_input.hpp"
+#include "orbit/fw/phase.hpp"
 #include "orbit/fw/scan_obstacles.hpp"
+#include "orbit/fw/supervisor.hpp"
 #include "orbit/hal/arm.hpp"
 #include "orbit/hal/base.hpp"
 #include "orbit/hal/clock.hpp"
@@ -26,16 +28,11 @@ struct CycleDevices {
   OperatorSource& operator_source;
 };
 
-enum class Phase : std::uint8_t { sample, estimate, control, supervise, actuate, record };
-inline constexpr int kPhaseCount = 6;
-
-// Why the supervisor replaced the controller's command this cycle (0: it did not).
-enum StopReason : std::uint32_t {
-  kStopNone = 0,
-  kStopOperator = 1u << 0,       // operator not engaged (deadman released, link quiet)
-  kStopFeedback = 1u << 1,       // no fresh arm or base feedback this cycle
-  kStopConfiguration = 1u << 2,  // measured q or base pose unusable (NaN, far outside limits)
-  kStopController = 1u << 3,     // the QP gave no usable command (the controller brakes itself)
+// What the loop around the cycle knows and the cycle does not.
+struct LoopStatus {
+  bool stop_requested = false;       // SIGINT/SIGTERM arrived: stop, then the loop exits
+  int overrun_streak = 0;            // overruns in a row up to the previous cycle
+  std::int64_t wake_latency_ns = 0;  // how late this cycle's release was (telemetry)
 };
 
 // Everything one cycle did, for telemetry and the run log (SI units, radians).
@@ -47,7 +44,12 @@ struct CycleRecord {
   OperatorInput command;
   control::ControlOutput control;  // the controller's output (before supervision)
   control::ControlVector u = control::ControlVector::Zero();  // what was sent to the drives
-  std::uint32_t stop_reasons = kStopNone;
+  std::uint32_t stop_reasons = kStopNone;                     // StopReason bits
+  SupervisorState supervisor_state = SupervisorState::boot;   // after this cycle's decision
+  std::uint32_t fault_causes = kCauseNone;                    // FaultCause bits latched in FAULT
+  std::uint32_t drive_faults = 0;  // hal::DriveFault bits reported this cycle
+  SupervisorCounters counters;
+  LoopStatus loop;
   Eigen::Vector3d pivot_w = Eigen::Vector3d::Zero();
   double camera_altitude = 0.0;  // wrist camera origin above the floor, m
   double view_error = 0.0;       // optical axis vs line to the pivot, rad
@@ -70,6 +72,7 @@ struct CycleOptions {
   std::array<control::CircleObstacle, kMaxKnownObstacles> known_obstacles{};
   int known_obstacle_count = 0;
   control::ConvexPolygon object_footprint;  // the object as an obstacle for the base
+  SupervisorLimits supervisor;              // timeouts and fault thresholds (config timeouts)
 };
 
 class Cycle {
@@ -85,9 +88,12 @@ class Cycle {
   // Commands zero velocity and disables the drives.
   void stop() noexcept;
 
-  void step() noexcept;
+  void step(const LoopStatus& loop = {}) noexcept;
   const CycleRecord& record() const noexcept { return record_; }
   control::WholeBodyController& controller() noexcept { return controller_; }
+  const Supervisor& supervisor() const noexcept { return supervisor_; }
+  // True once a stop request has been carried out: the robot is at rest (IDLE) or in FAULT.
+  bool stopped() const noexcept;
 
  private:
   void sample() noexcept;
@@ -96,7 +102,7 @@ class Cycle {
   void supervise() noexcept;
   void actuate() noexcept;
   void fill_record() noexcept;
-  void brake(control::ControlVector& u) const noexcept;
+  void reset_drives() noexcept;
   bool near_known_obstacle(const Eigen::Vector2d& p_w) const noexcept;
 
   const control::RobotModel& model_;
@@ -112,12 +118,19 @@ class Cycle {
   bool arm_fresh_ = false;
   bool base_fresh_ = false;
   bool scan_fresh_ = false;
+  bool configuration_ok_ = true;
+  std::uint32_t drive_faults_ = 0;
+  bool drive_reported_fault_ = false;
+  std::int64_t last_usable_scan_ns_ = 0;
+  std::int64_t last_usable_wrist_ns_ = 0;
+  LoopStatus loop_;
+  Supervisor supervisor_;
   ScanObstacles obstacles_;
   control::RobotState state_;
   control::ControlInput input_;
   control::ControlVector u_ = control::ControlVector::Zero();       // sent this cycle
   control::ControlVector u_prev_ = control::ControlVector::Zero();  // sent last cycle
-  std::uint32_t stop_reasons_ = kStopNone;
+  SupervisorDecision decision_;
   std::int64_t cycle_ = 0;
   CycleRecord record_;
 };

@@ -16,6 +16,7 @@ struct OperatorInput {
   bool set_r_d = false;         // an absolute r_d (scenario profiles); otherwise the dolly acts
   double r_d = 0.0;
   control::Twist pan = control::Twist::Zero();
+  bool reset_faults = false;  // clear a latched FAULT (taken only with engaged == false)
 };
 
 class OperatorSource {

@@ -35,7 +35,10 @@ class ScenarioOperator final : public OperatorSource {
 // throws ConfigError); step() then runs one period in lockstep without allocating.
 class LockstepRig {
  public:
-  LockstepRig(const OrbitdConfig& cfg, const control::RobotModel& model, const Scenario& scenario);
+  // operator_source: the operator instead of the scenario's profiles (a test injecting a stale
+  // link or a released deadman wraps scenario_operator()); nullptr: the profiles.
+  LockstepRig(const OrbitdConfig& cfg, const control::RobotModel& model, const Scenario& scenario,
+              OperatorSource* operator_source = nullptr);
   LockstepRig(const LockstepRig&) = delete;
   LockstepRig& operator=(const LockstepRig&) = delete;
 
@@ -48,6 +51,13 @@ class LockstepRig {
   double seconds(std::int64_t t_ns) const noexcept { return 1e-9 * double(t_ns - t0_ns_); }
   sim::Simulator& simulator() noexcept { return simulator_; }
   Cycle& cycle() noexcept { return *cycle_; }
+  ScenarioOperator& scenario_operator() noexcept { return operator_; }
+  sim::SimArm& arm() noexcept { return arm_; }
+  sim::SimBase& base() noexcept { return base_; }
+  sim::SimWristDepth& wrist() noexcept { return wrist_; }
+  sim::SimBaseScanner& scanner() noexcept { return scanner_; }
+  sim::LockstepClock& clock() noexcept { return clock_; }
+  const control::ControllerParams& params() const noexcept { return params_; }
 
  private:
   const control::RobotModel& model_;
