@@ -14,8 +14,14 @@ target_link_libraries(orbit_fw PUBLIC orbit_sim orbit_hal orbit_control yaml-cpp
 # by default, so a build runs in place; a packaged build sets e.g. /etc/orbit/orbitd.yaml.
 set(ORBIT_DEFAULT_CONFIG "${PROJECT_SOURCE_DIR}/config/orbitd.yaml" CACHE FILEPATH
     "Configuration file orbitd reads when neither --config nor ORBITD_CONFIG is given")
+set(ORBIT_DEFAULT_SCENARIO "${PROJECT_SOURCE_DIR}/config/scenarios/paper_case1.yaml" CACHE FILEPATH
+    "Scenario of a timing run without --scenario (a packaged build: /usr/share/orbit/scenarios/...)")
 set_source_files_properties(src/cli.cpp PROPERTIES
-    COMPILE_DEFINITIONS "ORBIT_DEFAULT_CONFIG=\"${ORBIT_DEFAULT_CONFIG}\"")
+    COMPILE_DEFINITIONS
+    "ORBIT_DEFAULT_CONFIG=\"${ORBIT_DEFAULT_CONFIG}\";ORBIT_DEFAULT_SCENARIO=\"${ORBIT_DEFAULT_SCENARIO}\"")
+
+include(timing.cmake)
+target_link_libraries(orbit_fw PUBLIC orbit_timing Threads::Threads)
 
 add_executable(orbitd src/main.cpp)
 target_link_libraries(orbitd PRIVATE orbit_fw orbit_warnings)
@@ -30,6 +36,12 @@ target_sources(orbit_fw PRIVATE
   src/cycle.cpp
   src/scan_obstacles.cpp
   src/supervisor.cpp
+  src/rt_loop.cpp
+  src/run_log.cpp
+  src/realtime.cpp
+  src/sd_notify.cpp
+  src/telemetry_writer.cpp
+  src/realtime_run.cpp
 )
 target_sources(orbit_fw PRIVATE
   src/controller_setup.cpp

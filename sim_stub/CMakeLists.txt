@@ -5,6 +5,7 @@ add_library(orbit_sim STATIC
   src/ray_cast.cpp
   src/simulator.cpp
   src/lockstep_clock.cpp
+  src/real_time_clock.cpp
   src/sim_arm.cpp
   src/sim_base.cpp
   src/sim_range_sensor.cpp

@@ -7,14 +7,15 @@
 #include <set>
 #include <string_view>
 
-#ifndef ORBIT_DEFAULT_CONFIG
-#error "ORBIT_DEFAULT_CONFIG must be defined by the build (firmware/CMakeLists.txt)"
+#if !defined(ORBIT_DEFAULT_CONFIG) || !defined(ORBIT_DEFAULT_SCENARIO)
+#error "ORBIT_DEFAULT_CONFIG and ORBIT_DEFAULT_SCENARIO must be defined by the build"
 #endif
 
 namespace orbit::fw {
 namespace {
 
-constexpr double kMaxDemoDuration = 3600.0;  // s of simulated time; beyond that it is a typo
+constexpr double kMaxDemoDuration = 3600.0;        // s of simulated time; beyond that it is a typo
+constexpr double kMaxTimingRunDuration = 86400.0;  // s: a day, for OSADL-style soak runs
 
 bool parse_seconds(std::string_view s, double& out) {
   const auto res = std::from_chars(s.data(), s.data() + s.size(), out);
@@ -24,26 +25,47 @@ bool parse_seconds(std::string_view s, double& out) {
 }  // namespace
 
 std::string usage_text() {
-  return "usage: orbitd [--config FILE] [--hal sim] (--check-config | --scenario FILE --lockstep "
-         "[--log FILE.csv] | --demo [--duration S] [--log FILE.csv])\n"
+  return "usage: orbitd [--config FILE] [--hal sim] MODE\n"
+         "  MODE: --check-config\n"
+         "      | --scenario FILE --lockstep [--log FILE.csv]\n"
+         "      | --scenario FILE [--log FILE.csv] [--no-rt]\n"
+         "      | --timing-run S [--report FILE.json] [--scenario FILE] [--log FILE.csv] "
+         "[--no-rt]\n"
+         "      | --demo [--duration S] [--log FILE.csv]\n"
          "\n"
          "Object-centred orbit/pan teleoperation firmware for the KUKA youBot.\n"
          "\n"
-         "  --config FILE    configuration (default: $ORBITD_CONFIG, else " ORBIT_DEFAULT_CONFIG
+         "  --config FILE     configuration (default: $ORBITD_CONFIG, else " ORBIT_DEFAULT_CONFIG
          ")\n"
-         "  --hal sim        hardware layer: sim (the kinematic simulator, lockstep time);\n"
-         "                   can (SocketCAN drives) is not built yet\n"
-         "  --check-config   load and validate the configuration and robot description, print a\n"
-         "                   summary, exit\n"
-         "  --scenario FILE  run a scenario (config/scenarios/README.md) against the simulator\n"
-         "  --lockstep       simulated time: the run goes as fast as the machine can\n"
-         "  --demo           scripted run on the simulator: the arm moves each joint in a smooth\n"
-         "                   sine inside its limits, the base drives a gentle curve\n"
-         "  --duration S     demo length in simulated seconds (default 10, at most 3600)\n"
-         "  --log FILE.csv   write one CSV row per control cycle (scenario or demo)\n"
-         "  -h, --help       this text\n"
+         "  --hal sim         hardware layer: sim (the kinematic simulator); can (SocketCAN\n"
+         "                    drives) is not built yet\n"
+         "  --check-config    load and validate the configuration and robot description, print a\n"
+         "                    summary, exit\n"
+         "  --scenario FILE   run a scenario (config/scenarios/README.md) against the simulator:\n"
+         "                    with --lockstep in simulated time, as fast as the machine can;\n"
+         "                    without, the real-time loop on the real clock for its duration\n"
+         "  --lockstep        simulated time (see --scenario)\n"
+         "  --timing-run S    the real-time loop on the real clock for S seconds (at most 86400)\n"
+         "                    on a scenario (default " ORBIT_DEFAULT_SCENARIO
+         ", its operator\n"
+         "                    profiles repeated); prints a cyclictest-like summary\n"
+         "  --report FILE     write the timing report as JSON (real-clock runs)\n"
+         "  --no-rt           real-clock runs without SCHED_FIFO and locked memory (development\n"
+         "                    machines without the privileges; timing means little then)\n"
+         "  --demo            scripted run on the simulator: the arm moves each joint in a smooth\n"
+         "                    sine inside its limits, the base drives a gentle curve\n"
+         "  --duration S      demo length in simulated seconds (default 10, at most 3600)\n"
+         "  --log FILE.csv    write one CSV row per control cycle\n"
+         "  -h, --help        this text\n"
          "\n"
-         "Exit status: 0 success, 1 configuration or run-time error, 2 bad arguments.\n";
+         "SIGINT or SIGTERM during a real-clock run: the robot brakes to a stop within its\n"
+         "acceleration limits, then orbitd exits 0.\n"
+         "Exit status: 0 success, 1 configuration or run-time error (including missing real-time\n"
+         "privileges), 2 bad arguments.\n";
+}
+
+std::string default_scenario_path() {
+  return ORBIT_DEFAULT_SCENARIO;
 }
 
 std::string default_config_path() {
@@ -57,10 +79,10 @@ CliParse parse_cli(const std::vector<std::string>& args) {
   CliParse r;
   CliOptions& o = r.options;
   std::set<std::string> seen;
-  const std::set<std::string_view> kTakesValue = {"--config", "--hal", "--duration", "--log",
-                                                  "--scenario"};
-  const std::set<std::string_view> kFlags = {"--help", "-h", "--check-config", "--demo",
-                                             "--lockstep"};
+  const std::set<std::string_view> kTakesValue = {
+      "--config", "--hal", "--duration", "--log", "--scenario", "--timing-run", "--report"};
+  const std::set<std::string_view> kFlags = {"--help", "-h",         "--check-config",
+                                             "--demo", "--lockstep", "--no-rt"};
 
   for (std::size_t i = 0; i < args.size(); ++i) {
     std::string name = args[i];
@@ -102,6 +124,15 @@ CliParse parse_cli(const std::vector<std::string>& args) {
       o.demo = true;
     } else if (name == "--lockstep") {
       o.lockstep = true;
+    } else if (name == "--no-rt") {
+      o.no_rt = true;
+    } else if (name == "--report") {
+      o.report = value;
+    } else if (name == "--timing-run") {
+      if (!parse_seconds(value, o.timing_run) || !(o.timing_run > 0.0) ||
+          o.timing_run > kMaxTimingRunDuration) {
+        return {o, "--timing-run: expected seconds in (0, 86400], got '" + value + "'"};
+      }
     } else if (name == "--scenario") {
       o.scenario = value;
     } else if (name == "--config") {
@@ -127,26 +158,39 @@ CliParse parse_cli(const std::vector<std::string>& args) {
     return r;
   }
   const bool scenario = !o.scenario.empty();
-  if (static_cast<int>(o.demo) + static_cast<int>(o.check_config) + static_cast<int>(scenario) >
-      1) {
-    return {o, "--demo, --scenario and --check-config exclude each other"};
+  const bool timing = o.timing_run > 0.0;
+  const int modes = static_cast<int>(o.demo) + static_cast<int>(o.check_config) +
+                    static_cast<int>(scenario && !timing) + static_cast<int>(timing);
+  if (modes > 1) {
+    return {o, "--demo, --scenario, --timing-run and --check-config exclude each other"};
   }
   if (!o.demo && seen.count("--duration") != 0) {
     return {o, "--duration applies to --demo only"};
   }
-  if (!o.demo && !scenario && seen.count("--log") != 0) {
-    return {o, "--log applies to --scenario or --demo only"};
+  if (!o.demo && !scenario && !timing && seen.count("--log") != 0) {
+    return {o, "--log applies to --scenario, --timing-run or --demo only"};
   }
-  if (o.lockstep && !scenario) {
-    return {o, "--lockstep applies to --scenario only"};
+  if (o.lockstep && (!scenario || timing)) {
+    return {o, "--lockstep applies to --scenario only (a timing run is on the real clock)"};
   }
-  if (scenario && !o.lockstep) {
+  const bool real_clock = timing || (scenario && !o.lockstep);
+  if (o.no_rt && !real_clock) {
     return {o,
-            "--scenario needs --lockstep (the real-time loop on the real clock comes with the "
-            "firmware issue)"};
+            "--no-rt applies to real-clock runs only (--timing-run, --scenario without "
+            "--lockstep)"};
   }
-  if (!o.demo && !o.check_config && !scenario) {
-    return {o, "nothing to run: give --scenario FILE --lockstep, --demo or --check-config"};
+  if (!o.report.empty() && !real_clock) {
+    return {o,
+            "--report applies to real-clock runs only (--timing-run, --scenario without "
+            "--lockstep)"};
+  }
+  if (modes == 0) {
+    return {o,
+            "nothing to run: give --scenario FILE [--lockstep], --timing-run S, --demo or "
+            "--check-config"};
+  }
+  if (timing && !scenario) {
+    o.scenario = default_scenario_path();
   }
   return r;
 }

@@ -2,12 +2,14 @@
 // Exit status: 0 success, 1 configuration or run-time error, 2 bad arguments.
 #include <cstdio>
 #include <exception>
+#include <fstream>
 #include <string>
 #include <vector>
 
 #include "orbit/fw/cli.hpp"
 #include "orbit/fw/config.hpp"
 #include "orbit/fw/demo.hpp"
+#include "orbit/fw/realtime_run.hpp"
 #include "orbit/fw/scenario.hpp"
 #include "orbit/fw/scenario_run.hpp"
 #include "orbit/fw/sim_setup.hpp"
@@ -26,7 +28,40 @@ void print_summary(const orbit::fw::OrbitdConfig& cfg, const orbit::control::Rob
               cfg.loop.rt_priority, cfg.loop.cpu);
 }
 
-int run(const std::vector<std::string>& args) {
+int run_real_clock(const orbit::fw::CliOptions& opt, const orbit::fw::OrbitdConfig& cfg,
+                   const orbit::control::RobotModel& model, const std::string& command_line) {
+  const orbit::fw::Scenario sc = orbit::fw::load_scenario(opt.scenario);
+  orbit::fw::RealtimeRunOptions ro;
+  ro.realtime = !opt.no_rt;
+  ro.duration_s = opt.timing_run;
+  ro.log_path = opt.log;
+  ro.command_line = command_line;
+  if (!opt.report.empty()) {
+    // Opened before the run, so a bad path fails now and not after an hour of measuring.
+    std::ofstream probe(opt.report);
+    if (!probe) {
+      throw orbit::fw::ConfigError(opt.report + ": cannot write the report");
+    }
+  }
+  const orbit::fw::RealtimeRunResult r = orbit::fw::run_realtime_sim(cfg, model, sc, ro);
+  std::fputs(orbit::fw::timing_summary(r.setup, *r.stats).c_str(), stdout);
+  std::printf(
+      "supervisor       %s at the end%s; telemetry: %lld rows, %llu dropped%s%s\n",
+      orbit::fw::to_string(r.final_state), r.stopped_by_signal ? " (stopped by a signal)" : "",
+      static_cast<long long>(r.log_rows), static_cast<unsigned long long>(r.telemetry_dropped),
+      opt.log.empty() ? "" : ", log ", opt.log.c_str());
+  if (!opt.report.empty()) {
+    std::ofstream report(opt.report);
+    orbit::fw::write_timing_report_json(report, r.setup, *r.stats);
+    if (!report) {
+      throw orbit::fw::ConfigError(opt.report + ": writing the report failed");
+    }
+    std::printf("report           %s\n", opt.report.c_str());
+  }
+  return 0;
+}
+
+int run(const std::vector<std::string>& args, const std::string& command_line) {
   const orbit::fw::CliParse parsed = orbit::fw::parse_cli(args);
   if (!parsed.error.empty()) {
     std::fprintf(stderr, "orbitd: %s\n", parsed.error.c_str());
@@ -45,6 +80,9 @@ int run(const std::vector<std::string>& args) {
   if (opt.check_config) {
     print_summary(cfg, model);
     return 0;
+  }
+  if (opt.real_clock()) {
+    return run_real_clock(opt, cfg, model, command_line);
   }
   if (!opt.scenario.empty()) {
     const orbit::fw::Scenario sc = orbit::fw::load_scenario(opt.scenario);
@@ -70,9 +108,12 @@ int run(const std::vector<std::string>& args) {
 
 int main(int argc, char** argv) {
   try {
-    return run(std::vector<std::string>(argv + 1, argv + argc));
+    return run(std::vector<std::string>(argv + 1, argv + argc),
+               orbit::fw::join_command_line(argc, argv));
   } catch (const orbit::fw::ConfigError& e) {
     std::fprintf(stderr, "orbitd: configuration error: %s\n", e.what());
+  } catch (const orbit::fw::RealtimeError& e) {
+    std::fprintf(stderr, "orbitd: %s\n", e.what());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "orbitd: %s\n", e.what());
   }

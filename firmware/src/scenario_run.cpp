@@ -9,9 +9,10 @@
 #include "orbit/control/safety_rows.hpp"
 #include "orbit/fw/controller_setup.hpp"
 #include "orbit/fw/cycle.hpp"
-#include "orbit/fw/safety_text.hpp"
+#include "orbit/fw/run_log.hpp"
 #include "orbit/fw/sim_setup.hpp"
 #include "orbit/sim/lockstep_clock.hpp"
+#include "orbit/sim/real_time_clock.hpp"
 #include "orbit/sim/sim_arm.hpp"
 #include "orbit/sim/sim_base.hpp"
 #include "orbit/sim/sim_range_sensors.hpp"
@@ -70,51 +71,6 @@ double true_obstacle_distance(const sim::Scene& scene, const control::RobotModel
     d = std::min(d, control::base_polygon_distance(base, hx, hy, square).value);
   }
   return d;
-}
-
-void write_header(std::ostream& os) {
-  os << "t,r,r_d,view_err,roll_err,altitude,z_min,obstacle_dist,r_r,"
-        "qd1,qd2,qd3,qd4,qd5,vx,vy,wz,cmd_vy,cmd_vz,ee_vy,ee_vz,qp_status,qp_iter,active,"
-        "mode,q1,q2,q3,q4,q5,x,y,theta,sensed_obstacle_dist,min_point_altitude,"
-        "cmd_vx,cmd_wx,cmd_wy,cmd_wz,ee_vx,ee_wx,ee_wy,ee_wz,"
-        "stop_reasons,fallback,acceleration_relaxed,obstacle_points,"
-        "t_sample_ns,t_estimate_ns,t_control_ns,t_supervise_ns,t_actuate_ns,t_record_ns\n";
-}
-
-void write_row(std::ostream& os, const CycleRecord& rec, double t, double true_obstacle,
-               const Scenario& sc) {
-  const control::ControlOutput& c = rec.control;
-  const bool orbit = rec.command.mode == control::ControlMode::orbit;
-  os << t << ',' << rec.r << ',' << c.orbit.r_d << ',' << rec.view_error << ',' << rec.roll_error
-     << ',' << rec.camera_altitude << ',' << sc.z_min << ',' << true_obstacle << ',' << sc.r_r;
-  for (int i = 0; i < control::kDofs; ++i) {
-    os << ',' << rec.u(i);
-  }
-  const double cmd_vy = orbit ? rec.command.orbit.vy : rec.command.pan(1);
-  const double cmd_vz = orbit ? rec.command.orbit.vz : rec.command.pan(2);
-  os << ',' << cmd_vy << ',' << cmd_vz << ',' << c.camera_twist_e(1) << ',' << c.camera_twist_e(2)
-     << ',' << to_string(c.status) << ',' << c.iterations << ',';
-  char text[64];
-  for (int i = 0; i < c.n_active; ++i) {
-    describe(c.active[static_cast<std::size_t>(i)], text, sizeof text);
-    os << (i ? ";" : "") << text;
-  }
-  os << ',' << (orbit ? "orbit" : "pan");
-  for (int i = 0; i < control::kArmJoints; ++i) {
-    os << ',' << rec.state.q(i);
-  }
-  os << ',' << rec.state.base.x << ',' << rec.state.base.y << ',' << rec.state.base.theta << ','
-     << c.min_obstacle_distance << ',' << c.min_altitude;
-  os << ',' << (orbit ? 0.0 : rec.command.pan(0)) << ',' << (orbit ? 0.0 : rec.command.pan(3))
-     << ',' << (orbit ? 0.0 : rec.command.pan(4)) << ',' << (orbit ? 0.0 : rec.command.pan(5));
-  os << ',' << c.camera_twist_e(0) << ',' << c.camera_twist_e(3) << ',' << c.camera_twist_e(4)
-     << ',' << c.camera_twist_e(5);
-  os << ',' << rec.stop_reasons << ',' << (c.fallback ? 1 : 0) << ','
-     << (c.acceleration_relaxed ? 1 : 0) << ',' << rec.obstacle_count;
-  for (std::int64_t ns : rec.phase_ns) {
-    os << ',' << ns;
-  }
-  os << '\n';
 }
 
 }  // namespace
@@ -183,6 +139,13 @@ CycleOptions known_scene(const OrbitdConfig& cfg, const Scenario& sc, const sim:
   return options;
 }
 
+std::unique_ptr<hal::Clock> make_clock(sim::Simulator& sim, SimClock kind) {
+  if (kind == SimClock::real_time) {
+    return std::make_unique<sim::RealTimeClock>(sim);
+  }
+  return std::make_unique<sim::LockstepClock>(sim);
+}
+
 sim::SimConfig scenario_sim_config(const OrbitdConfig& cfg, const Scenario& sc) {
   sim::SimConfig s = sim_config_from(cfg);
   s.initial_q = sc.q;
@@ -193,7 +156,7 @@ sim::SimConfig scenario_sim_config(const OrbitdConfig& cfg, const Scenario& sc) 
 }  // namespace
 
 LockstepRig::LockstepRig(const OrbitdConfig& cfg, const control::RobotModel& model,
-                         const Scenario& sc, OperatorSource* operator_source)
+                         const Scenario& sc, OperatorSource* operator_source, SimClock clock)
     : model_(model),
       params_(scenario_params(cfg, model, sc)),
       simulator_(model, scenario_sim_config(cfg, sc), scene_from(sc)),
@@ -201,14 +164,14 @@ LockstepRig::LockstepRig(const OrbitdConfig& cfg, const control::RobotModel& mod
       base_(simulator_),
       wrist_(simulator_),
       scanner_(simulator_),
-      clock_(simulator_),
-      operator_(sc, clock_.now_ns()),
+      clock_(make_clock(simulator_, clock)),
+      operator_(sc, clock_->now_ns()),
       period_ns_(static_cast<std::int64_t>(std::llround(sc.period * 1e9))),
       cycles_(cycle_count(sc.duration, sc.period)),
-      t0_ns_(clock_.now_ns()) {
+      t0_ns_(clock_->now_ns()) {
   OperatorSource& op = operator_source != nullptr ? *operator_source : operator_;
   cycle_ = std::make_unique<Cycle>(model_, params_,
-                                   CycleDevices{arm_, base_, wrist_, scanner_, clock_, op},
+                                   CycleDevices{arm_, base_, wrist_, scanner_, *clock_, op},
                                    known_scene(cfg, sc, simulator_.scene()));
   if (!cycle_->start()) {
     throw ConfigError(sc.source + ": the simulated drives did not start");
@@ -216,12 +179,16 @@ LockstepRig::LockstepRig(const OrbitdConfig& cfg, const control::RobotModel& mod
 }
 
 void LockstepRig::step(std::int64_t k) noexcept {
-  clock_.sleep_until_ns(t0_ns_ + k * period_ns_);
+  clock_->sleep_until_ns(t0_ns_ + k * period_ns_);
   cycle_->step();
 }
 
 double LockstepRig::true_obstacle_distance() const noexcept {
   return fw::true_obstacle_distance(simulator_.scene(), model_, simulator_.base_pose());
+}
+
+double LockstepRig::obstacle_distance_at(const control::BasePose& base) const noexcept {
+  return fw::true_obstacle_distance(simulator_.scene(), model_, base);
 }
 
 ScenarioSummary run_scenario(const OrbitdConfig& cfg, const control::RobotModel& model,
@@ -234,9 +201,10 @@ ScenarioSummary run_scenario(const OrbitdConfig& cfg, const control::RobotModel&
       throw ConfigError(log_path + ": cannot write the log");
     }
     log.precision(9);
-    write_header(log);
+    write_run_log_header(log);
   }
 
+  const RunLogContext context = run_log_context(sc, rig.start_ns());
   ScenarioSummary summary;
   summary.min_true_obstacle_distance = std::numeric_limits<double>::infinity();
   summary.min_camera_altitude = std::numeric_limits<double>::infinity();
@@ -251,7 +219,7 @@ ScenarioSummary run_scenario(const OrbitdConfig& cfg, const control::RobotModel&
       ++summary.non_optimal;
     }
     if (log.is_open()) {
-      write_row(log, rec, rig.seconds(rec.t_ns), d_true, sc);
+      write_run_log_row(log, rec, context, d_true);
     }
   }
   rig.cycle().stop();

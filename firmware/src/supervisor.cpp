@@ -66,6 +66,7 @@ SupervisorDecision Supervisor::update(const SupervisorInputs& in) noexcept {
   }
   const std::uint32_t conditions = fault_conditions(in);
   if (state_ == SupervisorState::fault) {
+    causes_ |= conditions;  // what else went wrong meanwhile is reported too
     SupervisorDecision d{SupervisorAction::zero, kStopFault, false};
     // A reset is taken only with the deadman released, so the robot cannot start moving out of
     // FAULT on a command the operator gave before it. The drives' flags clear only once they have

@@ -162,7 +162,9 @@ std::string json_string(std::string_view s) {
   return out;
 }
 
-std::string int_text(std::int64_t v) { return std::to_string(v); }
+std::string int_text(std::int64_t v) {
+  return std::to_string(v);
+}
 
 // Writes pretty-printed JSON: one member per line, two spaces per level. Values arrive as JSON
 // text (numbers, null, string literals) so every formatting decision lives in the helpers above.
@@ -241,10 +243,14 @@ void write_log2_histogram(JsonWriter& w, const LatencyHistogram& h) {
   w.close(']');
 }
 
-std::string cycle_or_null(std::int64_t cycle) { return cycle < 0 ? "null" : int_text(cycle); }
+std::string cycle_or_null(std::int64_t cycle) {
+  return cycle < 0 ? "null" : int_text(cycle);
+}
 
 // Summary number: microseconds with one decimal, "n/a" without samples.
-std::string us1(std::int64_t ns) { return fixed_text(static_cast<double>(ns) / 1000.0, 1); }
+std::string us1(std::int64_t ns) {
+  return fixed_text(static_cast<double>(ns) / 1000.0, 1);
+}
 std::string q1(const LatencyHistogram& h, double p) {
   return h.count() == 0 ? std::string("n/a") : us1(h.percentile(p));
 }
@@ -268,8 +274,8 @@ std::string preemption_model_of(const std::string& uname_version, const std::str
   bool dynamic = false;
   bool preempt = false;
   for (std::size_t i = 0; i < words.size(); ++i) {
-    if (words[i] == "PREEMPT_RT" || (words[i] == "PREEMPT" && i + 1 < words.size() &&
-                                     words[i + 1] == "RT")) {
+    if (words[i] == "PREEMPT_RT" ||
+        (words[i] == "PREEMPT" && i + 1 < words.size() && words[i + 1] == "RT")) {
       rt = true;
     } else if (words[i] == "PREEMPT_DYNAMIC") {
       dynamic = true;
@@ -498,9 +504,8 @@ std::string timing_summary(const TimingSetup& setup, const LoopStats& s) {
 
   o << "overruns         " << s.overruns << " (longest streak " << s.longest_overrun_streak
     << ", skipped releases " << s.skipped_releases << ")\n";
-  o << "rt thread        " << s.minor_faults + s.major_faults << " page faults ("
-    << s.major_faults << " major), " << s.involuntary_switches
-    << " involuntary context switches, ";
+  o << "rt thread        " << s.minor_faults + s.major_faults << " page faults (" << s.major_faults
+    << " major), " << s.involuntary_switches << " involuntary context switches, ";
   if (s.rt_allocations < 0) {
     o << "allocations not counted\n";
   } else {

@@ -12,10 +12,11 @@ LockstepClock::LockstepClock(Simulator& sim, std::int64_t substep_ns)
   }
 }
 
-void LockstepClock::sleep_until_ns(std::int64_t t_ns) noexcept {
+std::int64_t LockstepClock::sleep_until_ns(std::int64_t t_ns) noexcept {
   while (sim_.time_ns() < t_ns) {
     sim_.step(std::min(substep_ns_, t_ns - sim_.time_ns()));
   }
+  return sim_.time_ns();
 }
 
 }  // namespace orbit::sim

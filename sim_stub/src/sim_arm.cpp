@@ -29,6 +29,10 @@ hal::IoResult SimArm::enable(bool on) noexcept {
 }
 
 hal::IoResult SimArm::read(hal::ArmFeedback& out) noexcept {
+  if (delayed_reads_ > 0 && delay_clock_ != nullptr) {
+    --delayed_reads_;
+    delay_clock_->sleep_until_ns(delay_clock_->now_ns() + delay_ns_);
+  }
   if (drive_.poll(sim_.time_ns())) {
     stop();
   }

@@ -50,6 +50,28 @@ TEST(OrbitdCli, ScenarioLockstepWithLog) {
   EXPECT_FALSE(r.options.demo);
 }
 
+TEST(OrbitdCli, RealClockRuns) {
+  const CliParse scenario = parse({"--scenario", "s.yaml", "--log", "rt.csv", "--no-rt"});
+  ASSERT_EQ(scenario.error, "");
+  EXPECT_TRUE(scenario.options.real_clock());
+  EXPECT_TRUE(scenario.options.no_rt);
+  EXPECT_EQ(scenario.options.timing_run, 0.0);
+
+  const CliParse timing = parse({"--timing-run=60", "--report", "r.json"});
+  ASSERT_EQ(timing.error, "");
+  EXPECT_TRUE(timing.options.real_clock());
+  EXPECT_EQ(timing.options.timing_run, 60.0);
+  EXPECT_EQ(timing.options.report, "r.json");
+  EXPECT_EQ(timing.options.scenario, default_scenario_path());  // paper case 1 unless given
+  EXPECT_FALSE(timing.options.no_rt);
+
+  const CliParse named = parse({"--timing-run", "2", "--scenario", "s.yaml"});
+  ASSERT_EQ(named.error, "");
+  EXPECT_EQ(named.options.scenario, "s.yaml");
+
+  EXPECT_FALSE(parse({"--scenario", "s.yaml", "--lockstep"}).options.real_clock());
+}
+
 TEST(OrbitdCli, CheckConfigMode) {
   const CliParse r = parse({"--check-config", "--config", "c.yaml"});
   ASSERT_EQ(r.error, "");
@@ -78,17 +100,29 @@ TEST(OrbitdCli, RefusalsNameTheProblem) {
       {{"--demo", "--duration", "2s"}, "--duration: expected seconds in (0, 3600], got '2s'"},
       {{"--demo", "--demo"}, "--demo given twice"},
       {{"--demo=yes"}, "--demo takes no value"},
-      {{"--demo", "--check-config"}, "--demo, --scenario and --check-config exclude each other"},
+      {{"--demo", "--check-config"},
+       "--demo, --scenario, --timing-run and --check-config exclude each other"},
       {{"--demo", "--scenario", "s.yaml", "--lockstep"},
-       "--demo, --scenario and --check-config exclude each other"},
-      {{"--log", "x.csv"}, "--log applies to --scenario or --demo only"},
+       "--demo, --scenario, --timing-run and --check-config exclude each other"},
+      {{"--demo", "--timing-run", "5"},
+       "--demo, --scenario, --timing-run and --check-config exclude each other"},
+      {{"--log", "x.csv"}, "--log applies to --scenario, --timing-run or --demo only"},
       {{"--scenario", "s.yaml", "--duration", "3"}, "--duration applies to --demo only"},
-      {{"--scenario", "s.yaml"},
-       "--scenario needs --lockstep (the real-time loop on the real clock comes with the firmware "
-       "issue)"},
-      {{"--demo", "--lockstep"}, "--lockstep applies to --scenario only"},
+      {{"--demo", "--lockstep"},
+       "--lockstep applies to --scenario only (a timing run is on the real clock)"},
+      {{"--timing-run", "5", "--lockstep"},
+       "--lockstep applies to --scenario only (a timing run is on the real clock)"},
+      {{"--scenario", "s.yaml", "--lockstep", "--no-rt"},
+       "--no-rt applies to real-clock runs only (--timing-run, --scenario without --lockstep)"},
+      {{"--scenario", "s.yaml", "--lockstep", "--report", "r.json"},
+       "--report applies to real-clock runs only (--timing-run, --scenario without --lockstep)"},
+      {{"--timing-run", "0"}, "--timing-run: expected seconds in (0, 86400], got '0'"},
+      {{"--timing-run", "1e6"}, "--timing-run: expected seconds in (0, 86400], got '1e6'"},
+      {{"--timing-run", "x"}, "--timing-run: expected seconds in (0, 86400], got 'x'"},
       {{"--scenario="}, "--scenario needs a non-empty value"},
-      {{}, "nothing to run: give --scenario FILE --lockstep, --demo or --check-config"},
+      {{},
+       "nothing to run: give --scenario FILE [--lockstep], --timing-run S, --demo or "
+       "--check-config"},
   };
   for (const Refusal& c : cases) {
     std::string joined;

@@ -17,7 +17,11 @@ struct CliOptions {
   double duration = 10.0;     // s, demo length (simulated time)
   std::string log;            // scenario or demo CSV; empty: no log
   std::string scenario;       // scenario file; empty: none
-  bool lockstep = false;      // simulated time (the only clock so far)
+  bool lockstep = false;      // simulated time; without it a scenario runs on the real clock
+  double timing_run = 0.0;    // s, > 0: a timing run of this length on the real clock
+  std::string report;         // timing report JSON; empty: none
+  bool no_rt = false;         // real-clock runs without SCHED_FIFO / mlockall
+  bool real_clock() const noexcept { return timing_run > 0.0 || (!scenario.empty() && !lockstep); }
 };
 
 // Outcome of parsing: either options or a message for stderr (usage errors exit with 2).
@@ -36,5 +40,9 @@ std::string usage_text();
 // compile-time ORBIT_DEFAULT_CONFIG (CMake cache variable; the source tree's config/orbitd.yaml
 // unless a packaged build points it elsewhere, e.g. /etc/orbit/orbitd.yaml).
 std::string default_config_path();
+
+// The scenario of a --timing-run without --scenario: the compile-time ORBIT_DEFAULT_SCENARIO
+// (the source tree's config/scenarios/paper_case1.yaml, or the packaged copy).
+std::string default_scenario_path();
 
 }  // namespace orbit::fw

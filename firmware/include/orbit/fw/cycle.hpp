@@ -11,6 +11,7 @@
 #include "orbit/fw/operator_input.hpp"
 #include "orbit/fw/phase.hpp"
 #include "orbit/fw/scan_obstacles.hpp"
+#include "orbit/fw/spsc_ring.hpp"
 #include "orbit/fw/supervisor.hpp"
 #include "orbit/hal/arm.hpp"
 #include "orbit/hal/base.hpp"
@@ -58,6 +59,11 @@ struct CycleRecord {
   int obstacle_count = 0;        // obstacle points offered to the controller
 };
 
+// The records on their way from the RT thread to the telemetry thread: 1024 cycles (4 s at
+// 250 Hz, about 1 MB) of slack for a writer held up by the disk; beyond that records are dropped
+// and counted, never waited for.
+using TelemetryRing = SpscRing<CycleRecord, 1024>;
+
 inline constexpr int kMaxKnownObstacles = 32;
 
 struct CycleOptions {
@@ -92,6 +98,8 @@ class Cycle {
   const CycleRecord& record() const noexcept { return record_; }
   control::WholeBodyController& controller() noexcept { return controller_; }
   const Supervisor& supervisor() const noexcept { return supervisor_; }
+  // Phase 6 also pushes the record into ring (nullptr: none). Not owned; set before the loop runs.
+  void set_telemetry(TelemetryRing* ring) noexcept { telemetry_ = ring; }
   // True once a stop request has been carried out: the robot is at rest (IDLE) or in FAULT.
   bool stopped() const noexcept;
 
@@ -131,6 +139,7 @@ class Cycle {
   control::ControlVector u_ = control::ControlVector::Zero();       // sent this cycle
   control::ControlVector u_prev_ = control::ControlVector::Zero();  // sent last cycle
   SupervisorDecision decision_;
+  TelemetryRing* telemetry_ = nullptr;
   std::int64_t cycle_ = 0;
   CycleRecord record_;
 };

@@ -3,10 +3,11 @@
 //
 // Buckets (the HDR-histogram idea). A value v (ns, std::int64_t) goes to
 //  * bucket v itself when v < 64 (exact: 0..63 ns are counted per nanosecond);
-//  * otherwise, with e = floor(log2 v) in [6, kMaxLog2): one of 64 equal sub-buckets of [2^e, 2^(e+1)),
-//    each 2^(e-6) ns wide. Any value in such a bucket is at least 2^e, so the bucket width is at most
-//    1/64 of the value: a percentile reported as the bucket's upper edge is never below the true value
-//    and exceeds it by less than 1/64 (1.6 %) of it.
+//  * otherwise, with e = floor(log2 v) in [6, kMaxLog2): one of 64 equal sub-buckets of [2^e,
+//  2^(e+1)),
+//    each 2^(e-6) ns wide. Any value in such a bucket is at least 2^e, so the bucket width is at
+//    most 1/64 of the value: a percentile reported as the bucket's upper edge is never below the
+//    true value and exceeds it by less than 1/64 (1.6 %) of it.
 //  * the saturation bucket when v >= 2^kMaxLog2 ns (2^42 ns, about 73 minutes); counted by
 //    saturated(). Percentiles that fall there report max(), which is exact.
 // Negative values (a wake-up "before" the planned release cannot happen with TIMER_ABSTIME, but a
@@ -62,7 +63,7 @@ class LatencyHistogram {
   std::int64_t max() const noexcept { return max_; }
   // Samples >= 2^kMaxLog2 ns.
   std::int64_t saturated() const noexcept { return counts_[kSaturationBucket]; }
-  // Exact sum / count (rounded once to double); 0 when empty.
+  // The exact sum divided by count in long double, then rounded to double; 0 when empty.
   double mean_ns() const noexcept {
     if (count_ == 0) {
       return 0.0;
@@ -71,13 +72,14 @@ class LatencyHistogram {
   }
 
   // The p-th percentile, p in [0, 100] (values outside are clamped; NaN counts as 0).
-  // Definition: let n = count() and r = ceil(p / 100 · n), at least 1 (the rank, computed exactly in
-  // integers after rounding p to a multiple of 1e-6, so that a decimal p such as 99.9 gives the
-  // expected rank: p99.9 of 1000 samples is the 999th, not the 1000th). The true percentile is the r-th smallest sample x_r, the smallest
-  // recorded value with at least p % of the samples <= it. Reported is the upper edge (the largest
-  // value) of x_r's bucket, clamped to [min(), max()]; so x_r <= percentile(p) < x_r · (1 + 1/64),
-  // and exactly x_r when x_r < 64 ns or when x_r is the minimum or maximum.
-  // p = 0 → min(), p = 100 → max(); empty → 0. O(kBucketCount): for after-run reports.
+  // Definition: let n = count() and r = ceil(p / 100 · n), at least 1 (the rank, computed exactly
+  // in integers after rounding p to a multiple of 1e-6, so that a decimal p such as 99.9 gives the
+  // expected rank: p99.9 of 1000 samples is the 999th, not the 1000th). The true percentile is the
+  // r-th smallest sample x_r, the smallest recorded value with at least p % of the samples <= it.
+  // Reported is the upper edge (the largest value) of x_r's bucket, clamped to [min(), max()]; so
+  // x_r <= percentile(p) < x_r · (1 + 1/64), and exactly x_r when x_r < 64 ns, when r = 1 (min())
+  // or r = n (max()), or when the bucket's upper edge exceeds max(). p = 0 → min(), p = 100 →
+  // max(); empty → 0. O(kBucketCount): for after-run reports.
   std::int64_t percentile(double p) const noexcept {
     if (count_ == 0) {
       return 0;
@@ -89,6 +91,12 @@ class LatencyHistogram {
       return max_;
     }
     const std::int64_t r = rank(p, count_);
+    if (r == 1) {
+      return min_;
+    }
+    if (r == count_) {
+      return max_;
+    }
     std::int64_t seen = 0;
     for (int b = 0; b < kBucketCount; ++b) {
       seen += counts_[static_cast<std::size_t>(b)];
@@ -158,14 +166,15 @@ class LatencyHistogram {
     sum_ += other.sum_;
   }
 
-  // The bucket a value >= 0 falls in, and the largest value that bucket holds (inclusive upper edge;
-  // INT64_MAX for the saturation bucket). Public for tests and for reports that want finer bins.
+  // The bucket a value >= 0 falls in, and the largest value that bucket holds (inclusive upper
+  // edge; INT64_MAX for the saturation bucket). Public for tests and for reports that want finer
+  // bins.
   static constexpr int bucket_of(std::int64_t v) noexcept {
     if (v < kSubBuckets) {
       return static_cast<int>(v < 0 ? 0 : v);
     }
     const auto u = static_cast<std::uint64_t>(v);
-    const int e = std::bit_width(u) - 1;  // floor(log2 v), >= 6
+    const int e = static_cast<int>(std::bit_width(u)) - 1;  // floor(log2 v), >= 6
     if (e >= kMaxLog2) {
       return kSaturationBucket;
     }

@@ -60,7 +60,8 @@ inline bool read_thread_rusage(RusageSnapshot& out) noexcept {
 struct LoopStats {
   std::int64_t period_ns = 0;
   std::int64_t cycles = 0;  // record_cycle() calls
-  // Actual wake-up − planned release; >= 0 with TIMER_ABSTIME (a negative reading is recorded as 0).
+  // Actual wake-up − planned release; >= 0 with TIMER_ABSTIME (a negative reading is recorded as
+  // 0).
   LatencyHistogram wake_latency;
   // |wake-to-wake interval − period|, from the 2nd cycle on. A release dropped by re-anchoring
   // makes that interval about two periods long, so it shows here as jitter of about one period:
@@ -71,9 +72,9 @@ struct LoopStats {
   LatencyHistogram response;  // planned release → end of the cycle's work (deadline: period_ns)
   std::array<LatencyHistogram, kPhaseCount> phase;  // execution time per Phase
   LatencyHistogram cycle_exec;                      // sum of the six phase times
-  std::int64_t overruns = 0;                        // cycles whose work ended after the next release
-  std::int64_t longest_overrun_streak = 0;          // most overruns in a row
-  std::int64_t skipped_releases = 0;  // releases dropped by re-anchoring (no catch-up burst)
+  std::int64_t overruns = 0;                // cycles whose work ended after the next release
+  std::int64_t longest_overrun_streak = 0;  // most overruns in a row
+  std::int64_t skipped_releases = 0;        // releases dropped by re-anchoring (no catch-up burst)
   std::int64_t worst_wake_latency_ns = 0;
   std::int64_t worst_wake_cycle = -1;  // cycle number passed to record_cycle(); -1: none yet
   std::int64_t worst_response_ns = 0;
@@ -86,7 +87,7 @@ struct LoopStats {
   std::int64_t rt_allocations = -1;  // heap calls on the RT thread if counted (-1: not counted)
 
   // Bookkeeping between record_cycle() calls.
-  std::int64_t last_wake_ns = 0;         // wake_ns of the previous call
+  std::int64_t last_wake_ns = 0;  // wake_ns of the previous call
   std::int64_t current_overrun_streak = 0;
 
   // The overrun criterion the loop should use for `overran` (same one the report describes).

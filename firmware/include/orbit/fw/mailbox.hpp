@@ -36,9 +36,13 @@ namespace orbit::fw {
 
 template <typename T>
 class Mailbox {
-  static_assert(std::is_trivially_copyable_v<T>,
-                "Mailbox copies values with plain assignment on the RT path: T must be trivially "
-                "copyable");
+  // T owns nothing (no heap, no handles): copying it on the RT path is a plain member-wise copy
+  // that cannot allocate. Trivial destructibility is the check, since Eigen's fixed-size types
+  // are trivially destructible but not trivially copyable (their copy operators are
+  // user-provided, and do no more than copy the coefficients).
+  static_assert(std::is_trivially_destructible_v<T> && std::is_copy_assignable_v<T>,
+                "Mailbox copies values on the RT path: T must own nothing (trivially "
+                "destructible) and be copy-assignable");
   static_assert(std::is_default_constructible_v<T>, "Mailbox stores T in fixed slots");
 
  public:

@@ -12,7 +12,6 @@
 #include "orbit/fw/cycle.hpp"
 #include "orbit/fw/operator_input.hpp"
 #include "orbit/fw/scenario.hpp"
-#include "orbit/sim/lockstep_clock.hpp"
 #include "orbit/sim/sim_arm.hpp"
 #include "orbit/sim/sim_base.hpp"
 #include "orbit/sim/sim_range_sensors.hpp"
@@ -31,6 +30,11 @@ class ScenarioOperator final : public OperatorSource {
   std::int64_t t0_ns_;
 };
 
+enum class SimClock {
+  lockstep,   // simulated time, as fast as the machine can (tests, the main job)
+  real_time,  // the world stepped in real time on CLOCK_MONOTONIC (timing runs)
+};
+
 // A scenario's simulated robot and the real Cycle around it, built once (init: allocates and
 // throws ConfigError); step() then runs one period in lockstep without allocating.
 class LockstepRig {
@@ -38,7 +42,7 @@ class LockstepRig {
   // operator_source: the operator instead of the scenario's profiles (a test injecting a stale
   // link or a released deadman wraps scenario_operator()); nullptr: the profiles.
   LockstepRig(const OrbitdConfig& cfg, const control::RobotModel& model, const Scenario& scenario,
-              OperatorSource* operator_source = nullptr);
+              OperatorSource* operator_source = nullptr, SimClock clock = SimClock::lockstep);
   LockstepRig(const LockstepRig&) = delete;
   LockstepRig& operator=(const LockstepRig&) = delete;
 
@@ -49,6 +53,7 @@ class LockstepRig {
   double true_obstacle_distance() const noexcept;
   const CycleRecord& record() const noexcept { return cycle_->record(); }
   double seconds(std::int64_t t_ns) const noexcept { return 1e-9 * double(t_ns - t0_ns_); }
+  std::int64_t start_ns() const noexcept { return t0_ns_; }
   sim::Simulator& simulator() noexcept { return simulator_; }
   Cycle& cycle() noexcept { return *cycle_; }
   ScenarioOperator& scenario_operator() noexcept { return operator_; }
@@ -56,7 +61,11 @@ class LockstepRig {
   sim::SimBase& base() noexcept { return base_; }
   sim::SimWristDepth& wrist() noexcept { return wrist_; }
   sim::SimBaseScanner& scanner() noexcept { return scanner_; }
-  sim::LockstepClock& clock() noexcept { return clock_; }
+  hal::Clock& clock() noexcept { return *clock_; }
+  std::int64_t period_ns() const noexcept { return period_ns_; }
+  // The footprint's distance to the scene's obstacles and cube for a given base pose. The scene
+  // never changes after construction, so any thread may call this.
+  double obstacle_distance_at(const control::BasePose& base) const noexcept;
   const control::ControllerParams& params() const noexcept { return params_; }
 
  private:
@@ -67,7 +76,7 @@ class LockstepRig {
   sim::SimBase base_;
   sim::SimWristDepth wrist_;
   sim::SimBaseScanner scanner_;
-  sim::LockstepClock clock_;
+  std::unique_ptr<hal::Clock> clock_;
   ScenarioOperator operator_;
   std::unique_ptr<Cycle> cycle_;  // built last, from everything above
   std::int64_t period_ns_ = 0;

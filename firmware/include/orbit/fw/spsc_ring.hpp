@@ -40,9 +40,13 @@ inline constexpr std::size_t kCacheLineBytes = 64;
 
 template <typename T, std::size_t Capacity>
 class SpscRing {
-  static_assert(std::is_trivially_copyable_v<T>,
-                "SpscRing copies records with plain assignment on the RT path: T must be "
-                "trivially copyable");
+  // T owns nothing (no heap, no handles): copying it on the RT path is a plain member-wise copy
+  // that cannot allocate. Trivial destructibility is the check, since Eigen's fixed-size types
+  // are trivially destructible but not trivially copyable (their copy operators are
+  // user-provided, and do no more than copy the coefficients).
+  static_assert(std::is_trivially_destructible_v<T> && std::is_copy_assignable_v<T>,
+                "SpscRing copies records on the RT path: T must own nothing (trivially "
+                "destructible) and be copy-assignable");
   static_assert(std::is_default_constructible_v<T>, "SpscRing stores T in a fixed array");
   static_assert(Capacity >= 2 && (Capacity & (Capacity - 1)) == 0,
                 "SpscRing capacity must be a power of two (index = counter & (Capacity - 1))");

@@ -3,8 +3,8 @@
 // terminal summary, in the spirit of cyclictest. Init/after-run code: allocates, may throw.
 //
 // JSON layout (format "orbit-timing-report/1"). Durations are in microseconds, written exactly from
-// integer nanoseconds with 3 decimals (e.g. 41.216); a statistic that is undefined (no samples, e.g.
-// period jitter of a 1-cycle run) is null, never NaN. Counts are integers.
+// integer nanoseconds with 3 decimals (e.g. 41.216); a statistic that is undefined (no samples,
+// e.g. period jitter of a 1-cycle run) is null, never NaN. Counts are integers.
 //
 // {
 //   "format": "orbit-timing-report/1",
@@ -17,9 +17,9 @@
 //     "rt_throttling": "950000/1000000",            sched_rt_runtime_us/sched_rt_period_us
 //     "load_average": "0.52 0.61 0.70",             /proc/loadavg when the run started
 //     "hal": "sim", "policy": "SCHED_FIFO", "priority": 80,
-//     "cpu": 1,                                     the CPU the RT thread is pinned to; null: unpinned
-//     "memory_locked": true, "period_us": 4000.000, "duration_s": 60.000,
-//     "started_utc": "2026-12-13T15:20:00Z", "command_line": "orbitd --hal sim …"
+//     "cpu": 1,                                     the CPU the RT thread is pinned to; null:
+//     unpinned "memory_locked": true, "period_us": 4000.000, "duration_s": 60.000, "started_utc":
+//     "2026-12-13T15:20:00Z", "command_line": "orbitd --hal sim …"
 //   },
 //   "cycles": 15000,
 //   "wake_latency_us": {                            actual wake-up − planned release
@@ -68,10 +68,10 @@ struct TimingSetup {
   std::string load_average;   // the three /proc/loadavg averages, "unknown" if unreadable
   std::string started_utc;    // ISO 8601, the time describe_system() ran; overwrite at loop start
   // Filled by the caller (orbitd).
-  std::string hal;     // "sim" or "can"
-  std::string policy;  // "SCHED_FIFO" or "SCHED_OTHER (--no-rt)"
-  int priority = 0;    // of the RT thread, as actually set
-  int cpu = -1;        // CPU the RT thread is pinned to; -1: not pinned
+  std::string hal;             // "sim" or "can"
+  std::string policy;          // "SCHED_FIFO" or "SCHED_OTHER (--no-rt)"
+  int priority = 0;            // of the RT thread, as actually set
+  int cpu = -1;                // CPU the RT thread is pinned to; -1: not pinned
   bool memory_locked = false;  // mlockall succeeded
   double period_s = 0.0;
   double duration_s = 0.0;

@@ -19,7 +19,7 @@ class LockstepClock final : public hal::Clock {
   std::int64_t now_ns() const noexcept override { return sim_.time_ns(); }
   // A time in the past or present returns at once (like clock_nanosleep with TIMER_ABSTIME).
   // Bound: ceil((t_ns - now) / substep_ns) steps.
-  void sleep_until_ns(std::int64_t t_ns) noexcept override;
+  std::int64_t sleep_until_ns(std::int64_t t_ns) noexcept override;
 
   std::int64_t substep_ns() const noexcept { return substep_ns_; }
 

@@ -11,6 +11,9 @@
 //  - SimConfig::drive_command_timeout_ns > 0: the drive watchdog (drive_state.hpp); an
 //    enabled arm without an accepted write_velocity for that long latches kFaultCommTimeout as
 //    if set_drive_faults had been called.
+//  - delay_replies(ns, n, clock): the next n read() calls each take ns of `clock` before they
+//    return (a slow bus): a lockstep clock advances simulated time, a real clock really sleeps.
+//    This is how a test makes the loop overrun.
 //  - freeze_joint(j, on): joint j jams (holds its position, velocity 0), silently: the drive
 //    reports no fault, as with a mechanical block the controller must notice from feedback.
 #pragma once
@@ -18,6 +21,7 @@
 #include <cstdint>
 
 #include "orbit/hal/arm.hpp"
+#include "orbit/hal/clock.hpp"
 #include "orbit/sim/drive_state.hpp"
 #include "orbit/sim/rng.hpp"
 #include "orbit/sim/simulator.hpp"
@@ -37,6 +41,11 @@ class SimArm final : public hal::Arm {
   void drop_feedback(int cycles) noexcept { drive_.drop_feedback(cycles); }
   void set_drive_faults(std::uint32_t flags) noexcept;
   void freeze_joint(int joint, bool on) noexcept { sim_.freeze_joint(joint, on); }
+  void delay_replies(std::int64_t ns, int reads, hal::Clock& clock) noexcept {
+    delay_ns_ = ns;
+    delayed_reads_ = reads;
+    delay_clock_ = &clock;
+  }
 
  private:
   void stop() noexcept;
@@ -45,6 +54,9 @@ class SimArm final : public hal::Arm {
   Rng rng_;
   SimDriveState drive_;
   hal::ArmFeedback last_{};
+  std::int64_t delay_ns_ = 0;
+  int delayed_reads_ = 0;
+  hal::Clock* delay_clock_ = nullptr;
 };
 
 }  // namespace orbit::sim
