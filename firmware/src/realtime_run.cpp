@@ -147,7 +147,13 @@ RealtimeRunResult run_realtime_sim(const OrbitdConfig& cfg, const control::Robot
       prefault_stack(kRtStackPrefaultBytes);
     }
     rt_state.store(RtThreadState::running, std::memory_order_release);
+    if (opt.observer != nullptr) {
+      opt.observer->loop_starting();
+    }
     loop.run();
+    if (opt.observer != nullptr) {
+      opt.observer->loop_finished();
+    }
   });
   while (rt_state.load(std::memory_order_acquire) == RtThreadState::starting) {
     std::this_thread::sleep_for(std::chrono::milliseconds(1));

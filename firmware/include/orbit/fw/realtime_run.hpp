@@ -29,6 +29,15 @@ class RealtimeError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Called on the RT thread right before its first cycle and right after its last: what runs in
+// between is the loop and nothing else. The no-allocation test counts heap calls there.
+class RtThreadObserver {
+ public:
+  virtual ~RtThreadObserver() = default;
+  virtual void loop_starting() noexcept = 0;
+  virtual void loop_finished() noexcept = 0;
+};
+
 struct RealtimeRunOptions {
   bool realtime = true;      // false (--no-rt): SCHED_OTHER, no memory locking
   double duration_s = 0.0;   // > 0: stop after this long (the operator profiles repeat)
@@ -36,6 +45,7 @@ struct RealtimeRunOptions {
   std::string log_path;      // CSV run log from the telemetry thread; empty: none
   std::string command_line;  // for the report
   bool quiet = false;        // no progress lines on stdout
+  RtThreadObserver* observer = nullptr;
 };
 
 struct RealtimeRunResult {
