@@ -51,7 +51,21 @@ WholeBodyController::WholeBodyController(const RobotModel& model,
       wheel_map_.col(j) = mecanum_wheel_speeds(model.base, BaseTwist::Unit(j));
     }
   }
-  acceleration_limit_ << params_.arm_acceleration_limit, params_.base_acceleration_limit;
+  // The base part of the window scaled so that every twist in it keeps each wheel within its
+  // acceleration limit: |Δw_i| ≤ σ T Σ_j |M_ij| a_j ≤ a_wheel T. The saturated retry drops the
+  // wheel-acceleration rows and relies on this instead.
+  saturated_params_ = params_;
+  double wheel_rate = 0.0;
+  for (int w = 0; w < kWheels; ++w) {
+    wheel_rate = std::max(
+        wheel_rate, wheel_map_.row(w).cwiseAbs().dot(params_.base_acceleration_limit.cwiseAbs()));
+  }
+  if (wheel_rate > params_.wheel_acceleration_limit) {
+    saturated_params_.base_acceleration_limit *= params_.wheel_acceleration_limit / wheel_rate;
+  }
+  // The barriers' braking authority is judged on the same wheel-safe box, so a barrier never
+  // asks for a deceleration only the axes, not the wheels, could give.
+  acceleration_limit_ << params_.arm_acceleration_limit, saturated_params_.base_acceleration_limit;
 }
 
 void WholeBodyController::reset(const RobotState& s, const ControlInput& in) noexcept {
@@ -107,7 +121,7 @@ void WholeBodyController::saturate_rows_to_window() noexcept {
 }
 
 void WholeBodyController::build_safety_rows(const ControlInput& in,
-                                            bool acceleration_window) noexcept {
+                                            bool wheel_acceleration_rows) noexcept {
   problem_.n_in = 0;
   const double hx = 0.5 * model_.footprint.length;
   const double hy = 0.5 * model_.footprint.width;
@@ -119,7 +133,7 @@ void WholeBodyController::build_safety_rows(const ControlInput& in,
       add_safety_row(row, -params_.wheel_speed_limit, params_.wheel_speed_limit,
                      SafetyKind::wheel_speed, w);
     }
-    if (acceleration_window) {
+    if (wheel_acceleration_rows) {
       const WheelVector w_prev = wheel_map_ * u_prev_.segment<kBaseDofs>(kArmJoints);
       const double dw = params_.wheel_acceleration_limit * params_.period;
       for (int w = 0; w < kWheels; ++w) {
@@ -209,8 +223,8 @@ void WholeBodyController::build_objective(const RobotState& s) noexcept {
   }
 }
 
-bool WholeBodyController::solve(const RobotState& s, bool acceleration_window) noexcept {
-  bounds_ = command_bounds(params_, model_.arm, s.q, u_prev_, acceleration_window);
+bool WholeBodyController::solve(const RobotState& s) noexcept {
+  bounds_ = command_bounds(params_, model_.arm, s.q, u_prev_, true);
   problem_.lb = bounds_.lower;
   problem_.ub = bounds_.upper;
   return solve_prepared();
@@ -272,7 +286,6 @@ void WholeBodyController::report_active(const CommandBounds& bounds) noexcept {
 const ControlOutput& WholeBodyController::step(const RobotState& s,
                                                const ControlInput& in) noexcept {
   out_.iterations = 0;
-  out_.acceleration_relaxed = false;
   out_.safety_saturated = false;
   out_.fallback = false;
   compute_kinematic_state(model_, s, ks_);
@@ -294,24 +307,20 @@ const ControlOutput& WholeBodyController::step(const RobotState& s,
 
   build_objective(s);
   build_safety_rows(in, true);
-  bool ok = solve(s, true);
+  bool ok = solve(s);
   if (!ok && out_.status == qp::Status::infeasible) {
-    // A safety row needs more than the acceleration window gives. Keep each axis' window (the
-    // drives cannot do more anyway), drop the wheel rows, and let every safety row that the
-    // window cannot satisfy brake at the window's limit.
+    // A safety row needs more than the acceleration window gives. The window stays (the drives
+    // cannot do more anyway, and a command step would only jerk the robot); its base part
+    // shrinks to what every wheel can follow, the wheel-acceleration rows go, and every safety
+    // row the window cannot satisfy brakes at the window's limit. If even that conflicts, the
+    // caller gets a fallback: the last command braked (DESIGN §5), never the window dropped.
     out_.safety_saturated = true;
     build_safety_rows(in, false);
-    bounds_ = command_bounds(params_, model_.arm, s.q, u_prev_, true);
+    bounds_ = command_bounds(saturated_params_, model_.arm, s.q, u_prev_, true);
     problem_.lb = bounds_.lower;
     problem_.ub = bounds_.upper;
     saturate_rows_to_window();
     ok = solve_prepared();
-  }
-  if (!ok && out_.status == qp::Status::infeasible) {
-    // Rows that conflict even so: safety before smoothness, solve without the window.
-    out_.acceleration_relaxed = true;
-    build_safety_rows(in, false);
-    ok = solve(s, false);
   }
   if (ok) {
     out_.u = solver_.result().x;

@@ -79,10 +79,11 @@ std::string lock_process_memory(std::size_t heap_prefault_bytes) {
     return "mlockall(MCL_CURRENT | MCL_FUTURE): " + errno_text(errno);
   }
   // Freed memory stays in the arena (no trim), and big blocks come from the arena too (no mmap):
-  // memory once touched stays mapped and locked.
-  if (mallopt(M_TRIM_THRESHOLD, -1) == 0 || mallopt(M_MMAP_MAX, 0) == 0) {
-    return "mallopt: glibc refused M_TRIM_THRESHOLD/M_MMAP_MAX";
-  }
+  // memory once touched stays mapped and locked. glibc always accepts both; a sanitizer's
+  // allocator ignores mallopt, and MCL_FUTURE still locks what it maps, so the result is not
+  // an error.
+  mallopt(M_TRIM_THRESHOLD, -1);
+  mallopt(M_MMAP_MAX, 0);
   auto* block = static_cast<volatile char*>(std::malloc(heap_prefault_bytes));
   if (block == nullptr) {
     return "cannot prefault " + std::to_string(heap_prefault_bytes >> 20) + " MiB of heap";
@@ -122,6 +123,23 @@ std::string make_this_thread_realtime(int priority, int cpu) {
     return msg;
   }
   return "";
+}
+
+std::string keep_off_cpu(int cpu) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  int err = pthread_getaffinity_np(pthread_self(), sizeof set, &set);
+  if (err != 0) {
+    return "reading the CPU affinity: " + errno_text(err);
+  }
+  if (cpu < 0 || !CPU_ISSET(cpu, &set) || CPU_COUNT(&set) < 2) {
+    return "";
+  }
+  CPU_CLR(cpu, &set);
+  err = pthread_setaffinity_np(pthread_self(), sizeof set, &set);
+  return err == 0
+             ? ""
+             : "keeping the non-RT threads off CPU " + std::to_string(cpu) + ": " + errno_text(err);
 }
 
 void prefault_stack(std::size_t bytes) noexcept {

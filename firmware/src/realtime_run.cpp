@@ -37,6 +37,7 @@ class ScenarioInputThread {
 
   void start() {
     thread_ = std::thread([this] {
+      pthread_setname_np(pthread_self(), "orbitd-input");
       while (!stop_.load(std::memory_order_acquire)) {
         const std::int64_t now = clock_.now_ns();
         const std::int64_t into = duration_ns_ > 0 ? (now - t0_ns_) % duration_ns_ : 0;
@@ -121,6 +122,12 @@ RealtimeRunResult run_realtime_sim(const OrbitdConfig& cfg, const control::Robot
   loop_options.stop_after_cycles = cycle_count(duration, sc.period);
   RtLoop loop(rig.cycle(), rig.clock(), *result.stats, loop_options);
 
+  if (opt.realtime) {
+    const std::string off = keep_off_cpu(cfg.loop.cpu);
+    if (!off.empty()) {
+      throw RealtimeError(off);
+    }
+  }
   const sigset_t signals = stop_signals();
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
@@ -138,6 +145,7 @@ RealtimeRunResult run_realtime_sim(const OrbitdConfig& cfg, const control::Robot
   std::atomic<RtThreadState> rt_state{RtThreadState::starting};
   std::string rt_error;
   std::thread rt_thread([&] {
+    pthread_setname_np(pthread_self(), "orbitd-rt");  // what top, ps -L and the journal show
     if (opt.realtime) {
       rt_error = make_this_thread_realtime(cfg.loop.rt_priority, cfg.loop.cpu);
       if (!rt_error.empty()) {

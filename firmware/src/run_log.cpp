@@ -13,7 +13,7 @@ void write_run_log_header(std::ostream& os) {
         "qd1,qd2,qd3,qd4,qd5,vx,vy,wz,cmd_vy,cmd_vz,ee_vy,ee_vz,qp_status,qp_iter,active,"
         "mode,q1,q2,q3,q4,q5,x,y,theta,sensed_obstacle_dist,min_point_altitude,"
         "cmd_vx,cmd_wx,cmd_wy,cmd_wz,ee_vx,ee_wx,ee_wy,ee_wz,"
-        "stop_reasons,fallback,acceleration_relaxed,obstacle_points,"
+        "stop_reasons,fallback,safety_saturated,obstacle_points,"
         "t_sample_ns,t_estimate_ns,t_control_ns,t_supervise_ns,t_actuate_ns,t_record_ns,"
         "state,fault_causes,drive_faults,wake_latency_ns,overrun_streak,qp_fallbacks,"
         "arm_feedback_missed,base_feedback_missed\n";
@@ -50,7 +50,7 @@ void write_run_log_row(std::ostream& os, const CycleRecord& rec, const RunLogCon
   os << ',' << c.camera_twist_e(0) << ',' << c.camera_twist_e(3) << ',' << c.camera_twist_e(4)
      << ',' << c.camera_twist_e(5);
   os << ',' << rec.stop_reasons << ',' << (c.fallback ? 1 : 0) << ','
-     << (c.acceleration_relaxed ? 1 : 0) << ',' << rec.obstacle_count;
+     << (c.safety_saturated ? 1 : 0) << ',' << rec.obstacle_count;
   for (std::int64_t ns : rec.phase_ns) {
     os << ',' << ns;
   }

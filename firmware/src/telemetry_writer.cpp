@@ -1,5 +1,7 @@
 #include "orbit/fw/telemetry_writer.hpp"
 
+#include <pthread.h>
+
 #include <chrono>
 #include <limits>
 
@@ -30,7 +32,10 @@ TelemetryWriter::~TelemetryWriter() {
 }
 
 void TelemetryWriter::start() {
-  thread_ = std::thread([this] { run(); });
+  thread_ = std::thread([this] {
+    pthread_setname_np(pthread_self(), "orbitd-telem");
+    run();
+  });
 }
 
 void TelemetryWriter::stop() {

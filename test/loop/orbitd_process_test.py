@@ -158,7 +158,10 @@ def check_timing_run(orbitd, src, work):
     for phase in ["sample", "estimate", "control", "supervise", "actuate", "record", "cycle"]:
         if r["execution_us"][phase]["samples"] != cycles:
             fail("execution block of %s incomplete" % phase)
-    if rt and (r["rt_thread"]["minor_faults"] != 0 or r["rt_thread"]["major_faults"] != 0):
+    # A sanitizer's runtime maps its shadow memory lazily: its page faults are its own.
+    sanitized = os.environ.get("ORBIT_SANITIZED") == "1"
+    if rt and not sanitized and (r["rt_thread"]["minor_faults"] != 0 or
+                                 r["rt_thread"]["major_faults"] != 0):
         fail("page faults on the RT thread after start: " + json.dumps(r["rt_thread"]))
     rows = read_log(log)
     if len(rows) != cycles:

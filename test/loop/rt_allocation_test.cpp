@@ -24,7 +24,10 @@
 namespace orbit::fw {
 namespace {
 
-constexpr std::int64_t kCycles = 100'000;
+#ifndef ORBIT_RT_ALLOCATION_CYCLES
+#define ORBIT_RT_ALLOCATION_CYCLES 100000
+#endif
+constexpr std::int64_t kCycles = ORBIT_RT_ALLOCATION_CYCLES;
 
 struct World {
   OrbitdConfig cfg;
@@ -96,9 +99,15 @@ TEST(RtAllocation, RealClockRunMakesNoHeapCallAndNoPageFaultIn100000Cycles) {
   opt.observer = &observer;
   const RealtimeRunResult r = run_realtime_sim(s.cfg, s.model, s.sc, opt);
   EXPECT_EQ(observer.calls(), 0);
+#ifndef ORBIT_SANITIZED
   EXPECT_GE(r.stats->cycles, kCycles * 9 / 10) << "overruns skip releases, not many";
+#endif
   EXPECT_GT(r.log_rows, 0);
   std::remove(log.c_str());
+#ifdef ORBIT_SANITIZED
+  GTEST_SKIP() << "sanitizer build: allocations checked; its runtime maps shadow memory lazily, "
+                  "so page faults are counted in the normal build only";
+#endif
   if (!opt.realtime) {
     GTEST_SKIP() << "no real-time privileges here (not root, no CAP_SYS_NICE/CAP_IPC_LOCK): "
                     "allocations checked, page faults need mlockall";

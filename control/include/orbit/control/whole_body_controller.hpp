@@ -63,10 +63,9 @@ struct ControlOutput {
   qp::Status status = qp::Status::optimal;
   int iterations = 0;
   bool safety_saturated =
-      false;  // a safety row was out of the window's reach: it brakes at the limit
-  bool acceleration_relaxed = false;     // rows conflicted even so: solved without the window
-  bool fallback = false;                 // no solution: u brakes from the last command
-  OrbitErrors orbit;                     // orbit mode's task errors
+      false;              // a safety row was out of the window's reach: it brakes at the limit
+  bool fallback = false;  // no solution: u brakes from the last command
+  OrbitErrors orbit;      // orbit mode's task errors
   Twist camera_twist_e = Twist::Zero();  // achieved twist of {e} in {e} for u
   double min_obstacle_distance = 0.0;    // smallest base-obstacle distance this cycle (inf: none)
   double min_altitude = 0.0;             // lowest altitude point
@@ -109,9 +108,9 @@ class WholeBodyController {
   void saturate_rows_to_window() noexcept;
   void add_safety_row(const RowValue& row, double lower, double upper, SafetyKind kind,
                       int index) noexcept;
-  void build_safety_rows(const ControlInput& in, bool acceleration_window) noexcept;
+  void build_safety_rows(const ControlInput& in, bool wheel_acceleration_rows) noexcept;
   void build_objective(const RobotState& s) noexcept;
-  bool solve(const RobotState& s, bool acceleration_window) noexcept;
+  bool solve(const RobotState& s) noexcept;  // with the acceleration window
   bool solve_prepared() noexcept;
   void report_active(const CommandBounds& bounds) noexcept;
   void brake() noexcept;
@@ -128,6 +127,7 @@ class WholeBodyController {
   qp::Solver<kDofs, 0, kMaxSafetyRows> solver_;
   std::array<RowTag, kMaxSafetyRows> row_tags_{};
   CommandBounds bounds_;
+  ControllerParams saturated_params_;  // params_ with the base window wheel-safe (constructor)
   Eigen::Matrix<double, kWheels, kBaseDofs> wheel_map_ =
       Eigen::Matrix<double, kWheels, kBaseDofs>::Zero();
   ControlVector u_prev_ = ControlVector::Zero();

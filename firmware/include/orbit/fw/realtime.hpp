@@ -33,6 +33,11 @@ std::string lock_process_memory(std::size_t heap_prefault_bytes);
 // or the error (e.g. EPERM from a cgroup without RT runtime).
 std::string make_this_thread_realtime(int priority, int cpu);
 
+// On the calling thread (and the threads it starts afterwards, which inherit it): every CPU it
+// may use except `cpu`, so the non-RT threads never compete with the RT thread for its CPU. Does
+// nothing when `cpu` is the only one. Returns "" or the error.
+std::string keep_off_cpu(int cpu);
+
 // Touches `bytes` of the calling thread's stack so the pages exist (and are locked) before the
 // loop runs. noexcept, no heap; the size must stay well inside the thread's stack.
 void prefault_stack(std::size_t bytes) noexcept;
