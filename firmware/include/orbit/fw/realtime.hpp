@@ -42,8 +42,7 @@ std::string keep_off_cpu(int cpu);
 // loop runs. noexcept, no heap; the size must stay well inside the thread's stack.
 void prefault_stack(std::size_t bytes) noexcept;
 
-inline constexpr std::size_t kRtStackPrefaultBytes = 256 * 1024;
-inline constexpr std::size_t kRtThreadStackBytes = 8 * 1024 * 1024;
-inline constexpr std::size_t kHeapPrefaultBytes = 64 * 1024 * 1024;
+inline constexpr std::size_t kRtStackPrefaultBytes = std::size_t{256} * 1024;
+inline constexpr std::size_t kHeapPrefaultBytes = std::size_t{64} * 1024 * 1024;
 
 }  // namespace orbit::fw
