@@ -33,7 +33,7 @@ void tighten_upper(CommandBounds& b, int i, double value, BoundReason reason) no
 }  // namespace
 
 CommandBounds command_bounds(const ControllerParams& p, const ArmModel& arm, const ArmVector& q,
-                             const ControlVector& u_prev, bool use_acceleration_window) noexcept {
+                             const ControlVector& u_prev) noexcept {
   CommandBounds b;
   ControlVector v_max;
   ControlVector a_max;
@@ -55,20 +55,18 @@ CommandBounds command_bounds(const ControllerParams& p, const ArmModel& arm, con
     tighten_upper(b, i, hi, BoundReason::position_limit);
     tighten_lower(b, i, lo, BoundReason::position_limit);
   }
-  if (use_acceleration_window) {
-    for (int i = 0; i < kDofs; ++i) {
-      const double w_lo = u_prev(i) - a_max(i) * p.period;
-      const double w_hi = u_prev(i) + a_max(i) * p.period;
-      if (w_lo > b.upper(i)) {  // must slow down faster than allowed: brake at the limit
-        b.lower(i) = b.upper(i) = w_lo;
-        b.lower_reason[i] = b.upper_reason[i] = BoundReason::acceleration_limit;
-      } else if (w_hi < b.lower(i)) {
-        b.lower(i) = b.upper(i) = w_hi;
-        b.lower_reason[i] = b.upper_reason[i] = BoundReason::acceleration_limit;
-      } else {
-        tighten_lower(b, i, w_lo, BoundReason::acceleration_limit);
-        tighten_upper(b, i, w_hi, BoundReason::acceleration_limit);
-      }
+  for (int i = 0; i < kDofs; ++i) {
+    const double w_lo = u_prev(i) - a_max(i) * p.period;
+    const double w_hi = u_prev(i) + a_max(i) * p.period;
+    if (w_lo > b.upper(i)) {  // must slow down faster than allowed: brake at the limit
+      b.lower(i) = b.upper(i) = w_lo;
+      b.lower_reason[i] = b.upper_reason[i] = BoundReason::acceleration_limit;
+    } else if (w_hi < b.lower(i)) {
+      b.lower(i) = b.upper(i) = w_hi;
+      b.lower_reason[i] = b.upper_reason[i] = BoundReason::acceleration_limit;
+    } else {
+      tighten_lower(b, i, w_lo, BoundReason::acceleration_limit);
+      tighten_upper(b, i, w_hi, BoundReason::acceleration_limit);
     }
   }
   return b;

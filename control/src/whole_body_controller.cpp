@@ -224,7 +224,7 @@ void WholeBodyController::build_objective(const RobotState& s) noexcept {
 }
 
 bool WholeBodyController::solve(const RobotState& s) noexcept {
-  bounds_ = command_bounds(params_, model_.arm, s.q, u_prev_, true);
+  bounds_ = command_bounds(params_, model_.arm, s.q, u_prev_);
   problem_.lb = bounds_.lower;
   problem_.ub = bounds_.upper;
   return solve_prepared();
@@ -316,7 +316,7 @@ const ControlOutput& WholeBodyController::step(const RobotState& s,
     // caller gets a fallback: the last command braked (DESIGN §5), never the window dropped.
     out_.safety_saturated = true;
     build_safety_rows(in, false);
-    bounds_ = command_bounds(saturated_params_, model_.arm, s.q, u_prev_, true);
+    bounds_ = command_bounds(saturated_params_, model_.arm, s.q, u_prev_);
     problem_.lb = bounds_.lower;
     problem_.ub = bounds_.upper;
     saturate_rows_to_window();

@@ -27,9 +27,7 @@ struct CommandBounds {
 // Damper: a joint with distance d ≥ 0 to its limit (minus the margin) may approach it no faster
 // than min(damper_gain d, √(2 a d)), so it can always stop before the limit at the acceleration
 // limit a; beyond the margin (d < 0) it must move back at damper_gain |d|.
-// use_acceleration_window = false drops the window (the controller's retry when infeasible).
 CommandBounds command_bounds(const ControllerParams& params, const ArmModel& arm,
-                             const ArmVector& q, const ControlVector& u_prev,
-                             bool use_acceleration_window) noexcept;
+                             const ArmVector& q, const ControlVector& u_prev) noexcept;
 
 }  // namespace orbit::control
