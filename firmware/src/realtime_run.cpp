@@ -16,6 +16,7 @@
 #include "orbit/fw/scenario_run.hpp"
 #include "orbit/fw/sd_notify.hpp"
 #include "orbit/fw/telemetry_writer.hpp"
+#include "orbit/fw/watchdog_gate.hpp"
 
 namespace orbit::fw {
 
@@ -189,7 +190,7 @@ RealtimeRunResult run_realtime_sim(const OrbitdConfig& cfg, const control::Robot
   const std::int64_t watchdog_ns = notifier.watchdog_interval_ns();
   const std::int64_t poll_ns =
       watchdog_ns > 0 ? std::min<std::int64_t>(watchdog_ns, 50'000'000) : 50'000'000;
-  std::int64_t last_heartbeat = -1;
+  WatchdogGate watchdog(cfg.loop.overrun_fault_count);
   auto last_watchdog = std::chrono::steady_clock::now();
   while (!loop.finished()) {
     const timespec wait = to_timespec(poll_ns);
@@ -206,11 +207,9 @@ RealtimeRunResult run_realtime_sim(const OrbitdConfig& cfg, const control::Robot
     }
     const auto now = std::chrono::steady_clock::now();
     if (watchdog_ns > 0 && now - last_watchdog >= std::chrono::nanoseconds(watchdog_ns)) {
-      const std::int64_t beat = loop.heartbeat();
-      if (beat != last_heartbeat && loop.overrun_streak() < cfg.loop.overrun_fault_count) {
+      if (watchdog.should_ping(loop.heartbeat(), loop.overrun_streak())) {
         notifier.notify("WATCHDOG=1");
       }
-      last_heartbeat = beat;
       last_watchdog = now;
     }
   }

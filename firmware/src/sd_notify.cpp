@@ -52,7 +52,9 @@ bool SystemdNotifier::notify(const std::string& message) const noexcept {
   } else {
     len += 1;
   }
-  const ssize_t sent = sendto(fd_, message.data(), message.size(), MSG_NOSIGNAL,
+  // MSG_DONTWAIT: a notify socket whose reader lags (its queue is full) must never block orbitd
+  // (this thread handles the stop signals); the message is dropped and false returned.
+  const ssize_t sent = sendto(fd_, message.data(), message.size(), MSG_NOSIGNAL | MSG_DONTWAIT,
                               reinterpret_cast<const sockaddr*>(&addr), len);
   return sent == static_cast<ssize_t>(message.size());
 }

@@ -1,7 +1,7 @@
 # The real-time loop around the cycle: schedule, overruns, stop requests (lockstep, exact), the
 # no-allocation and no-page-fault proof over 100 000 cycles on both clocks, and orbitd as a process
 # (signals, missing privileges, the timing report).
-add_executable(test_rt_loop rt_loop_test.cpp)
+add_executable(test_rt_loop rt_loop_test.cpp notify_test.cpp)
 target_link_libraries(test_rt_loop PRIVATE orbit_fw GTest::gtest_main orbit_warnings)
 target_compile_definitions(test_rt_loop PRIVATE ORBIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_rt_loop PROPERTIES TIMEOUT 120)
