@@ -173,7 +173,7 @@ CliParse parse_cli(const std::vector<std::string>& args) {
   if (o.lockstep && (!scenario || timing)) {
     return {o, "--lockstep applies to --scenario only (a timing run is on the real clock)"};
   }
-  const bool real_clock = timing || (scenario && !o.lockstep);
+  const bool real_clock = o.real_clock();
   if (o.no_rt && !real_clock) {
     return {o,
             "--no-rt applies to real-clock runs only (--timing-run, --scenario without "

@@ -122,20 +122,6 @@ void Cycle::estimate() noexcept {
   }
 }
 
-bool Cycle::near_known_obstacle(const Eigen::Vector2d& p_w) const noexcept {
-  // A scanner point on a mapped obstacle's surface adds a near-copy of that obstacle's row: a
-  // nearly parallel constraint that only makes the QP degenerate.
-  constexpr double kSameSurface = 0.05;  // m
-  for (int i = 0; i < options_.known_obstacle_count; ++i) {
-    const control::CircleObstacle& k = options_.known_obstacles[static_cast<std::size_t>(i)];
-    if ((p_w - k.p_w).norm() < k.radius + kSameSurface) {
-      return true;
-    }
-  }
-  return control::polygon_signed_distance(options_.object_footprint, p_w).distance < kSameSurface &&
-         options_.object_footprint.count >= 3;
-}
-
 void Cycle::control() noexcept {
   const OperatorInput cmd = dev_.operator_source.read(dev_.clock.now_ns());
   record_.command = cmd;
@@ -176,6 +162,7 @@ void Cycle::supervise() noexcept {
   in.reset_requested = record_.command.reset_faults;
   in.arm_fresh = arm_fresh_;
   in.base_fresh = base_fresh_;
+  // A drive whose reply says "fault" but names no flag is faulted all the same.
   in.drive_faults = drive_faults_ | (drive_reported_fault_ ? hal::kFaultEmergencyStop : 0u);
   in.last_usable_range_ns = std::min(last_usable_scan_ns_, last_usable_wrist_ns_);
   in.configuration_ok = configuration_ok_;

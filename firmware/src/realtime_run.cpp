@@ -117,7 +117,6 @@ RealtimeRunResult run_realtime_sim(const OrbitdConfig& cfg, const control::Robot
   MailboxOperator operator_source(mailbox);
   LockstepRig rig(cfg, model, sc, &operator_source, SimClock::real_time);
   result.stats = std::make_unique<LoopStats>();
-  auto ring = std::make_unique<TelemetryRing>();
   RtLoopOptions loop_options;
   loop_options.period_ns = rig.period_ns();
   loop_options.stop_after_cycles = cycle_count(duration, sc.period);
@@ -132,8 +131,10 @@ RealtimeRunResult run_realtime_sim(const OrbitdConfig& cfg, const control::Robot
   const sigset_t signals = stop_signals();
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
+  std::unique_ptr<TelemetryRing> ring;
   std::unique_ptr<TelemetryWriter> telemetry;
   if (!opt.log_path.empty()) {
+    ring = std::make_unique<TelemetryRing>();
     rig.cycle().set_telemetry(ring.get());
     telemetry = std::make_unique<TelemetryWriter>(
         *ring, opt.log_path, run_log_context(sc, rig.start_ns()),
@@ -214,14 +215,16 @@ RealtimeRunResult run_realtime_sim(const OrbitdConfig& cfg, const control::Robot
     }
   }
   rt_thread.join();
-  notifier.notify("STOPPING=1");
+  if (!result.stopped_by_signal) {
+    notifier.notify("STOPPING=1");  // a signal's stop said so already
+  }
   input.stop();
   rig.cycle().stop();
   if (telemetry) {
     telemetry->stop();
     result.log_rows = telemetry->rows();
+    result.telemetry_dropped = ring->dropped();
   }
-  result.telemetry_dropped = ring->dropped();
   result.final_state = rig.cycle().supervisor().state();
   result.fault_causes = rig.cycle().supervisor().fault_causes();
   // The signals stay blocked: one that arrives from now on is moot (the robot is stopped) and

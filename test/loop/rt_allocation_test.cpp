@@ -50,8 +50,9 @@ TEST(RtAllocation, LockstepLoopMakesNoHeapCallIn100000Cycles) {
   World s = world();
   s.sc.duration = 1.1 * static_cast<double>(kCycles) * s.sc.period;  // the profile then holds still
   LockstepRig rig(s.cfg, s.model, s.sc);
-  TelemetryRing ring;  // filled and then dropping: both paths of try_push run
-  rig.cycle().set_telemetry(&ring);
+  // Filled and then dropping: both paths of try_push run. 1 MB: not on the stack.
+  auto ring = std::make_unique<TelemetryRing>();
+  rig.cycle().set_telemetry(ring.get());
   auto stats = std::make_unique<LoopStats>();
   RtLoop loop(rig.cycle(), rig.clock(), *stats, {rig.period_ns(), kCycles});
   long calls = 0;
@@ -62,7 +63,7 @@ TEST(RtAllocation, LockstepLoopMakesNoHeapCallIn100000Cycles) {
   }
   EXPECT_EQ(calls, 0);
   EXPECT_GE(stats->cycles, kCycles);
-  EXPECT_GT(ring.dropped(), 0u);
+  EXPECT_GT(ring->dropped(), 0u);
 }
 
 // Counts on the RT thread between its first and last cycle.

@@ -72,41 +72,54 @@ class Collector {
 
 constexpr std::int64_t kPeriod = 4'000'000;  // ns: all scenarios here run at 250 Hz
 
+// Paper case 1 in lockstep with every cycle's record collected: first some cycles stepped by
+// hand, then an RtLoop run until its stop request has been carried out.
+struct RecordedRun {
+  World w = world("paper_case1");
+  LockstepRig rig{w.cfg, w.model, w.sc};
+  std::unique_ptr<TelemetryRing> ring =
+      std::make_unique<TelemetryRing>();  // 1 MB: not on the stack
+  Collector collector{*ring};
+  std::unique_ptr<LoopStats> stats = std::make_unique<LoopStats>();
+
+  RecordedRun() { rig.cycle().set_telemetry(ring.get()); }
+  void step_by_hand(std::int64_t cycles) {
+    for (std::int64_t k = 0; k < cycles; ++k) {
+      rig.step(k);
+    }
+  }
+  const std::vector<CycleRecord>& loop_until_stopped(std::int64_t stop_after_cycles) {
+    RtLoop loop(rig.cycle(), rig.clock(), *stats, {kPeriod, stop_after_cycles});
+    loop.run();
+    EXPECT_TRUE(loop.finished());
+    EXPECT_EQ(loop.heartbeat(), stats->cycles);
+    return collector.finish();
+  }
+};
+
 TEST(RtLoop, ReleasesOnTheGridWithoutLatencyInLockstep) {
-  World s = world("paper_case1");
-  LockstepRig rig(s.cfg, s.model, s.sc);
-  ASSERT_EQ(rig.period_ns(), kPeriod);
-  auto stats = std::make_unique<LoopStats>();
-  RtLoop loop(rig.cycle(), rig.clock(), *stats, {kPeriod, 1000});
-  const std::int64_t t0 = rig.clock().now_ns();
-  loop.run();
-  EXPECT_TRUE(loop.finished());
+  RecordedRun run;
+  ASSERT_EQ(run.rig.period_ns(), kPeriod);
+  const std::int64_t t0 = run.rig.clock().now_ns();
+  run.loop_until_stopped(1000);
+  const LoopStats* stats = run.stats.get();
   EXPECT_GE(stats->cycles, 1000);
-  EXPECT_EQ(loop.heartbeat(), stats->cycles);
   EXPECT_EQ(stats->overruns, 0);
   EXPECT_EQ(stats->skipped_releases, 0);
   EXPECT_EQ(stats->wake_latency.max(), 0);
   EXPECT_EQ(stats->period_jitter.max(), 0);
   // The last cycle's release is exactly cycles periods after the start.
-  EXPECT_EQ(rig.cycle().record().t_ns, t0 + stats->cycles * kPeriod);
+  EXPECT_EQ(run.rig.cycle().record().t_ns, t0 + stats->cycles * kPeriod);
 }
 
 TEST(RtLoop, OverrunIsCountedAndReanchoredWithoutCatchUp) {
-  World s = world("paper_case1");
-  LockstepRig rig(s.cfg, s.model, s.sc);
-  TelemetryRing ring;
-  rig.cycle().set_telemetry(&ring);
-  Collector collector(ring);
-  auto stats = std::make_unique<LoopStats>();
-  // One slow bus reply of 2.5 periods, in cycle 1 of the loop's second run-up: the read starts
-  // at the release, so the work ends 2.5 T after it; releases +T and +2T have passed by then.
-  for (std::int64_t k = 0; k < 500; ++k) {
-    rig.step(k);
-  }
-  rig.arm().delay_replies(kPeriod * 5 / 2, 1, rig.clock());
-  RtLoop loop(rig.cycle(), rig.clock(), *stats, {kPeriod, 600});
-  loop.run();
-  const std::vector<CycleRecord>& recs = collector.finish();
+  RecordedRun run;
+  // One slow bus reply of 2.5 periods in the loop's first cycle: the read starts at the release,
+  // so the work ends 2.5 T after it; releases +T and +2T have passed by then.
+  run.step_by_hand(500);
+  run.rig.arm().delay_replies(kPeriod * 5 / 2, 1, run.rig.clock());
+  const std::vector<CycleRecord>& recs = run.loop_until_stopped(600);
+  const LoopStats* stats = run.stats.get();
   EXPECT_EQ(stats->overruns, 1);
   EXPECT_EQ(stats->longest_overrun_streak, 1);
   EXPECT_EQ(stats->skipped_releases, 2);
@@ -130,21 +143,12 @@ TEST(RtLoop, OverrunIsCountedAndReanchoredWithoutCatchUp) {
 // K = loop.overrun_fault_count overruns in a row: FAULT, in the cycle after the K-th (the
 // streak a cycle sees is the one up to the previous cycle); K − 1 are only counted.
 std::vector<CycleRecord> run_with_overruns(int overruns, std::int64_t& fault_cycle) {
-  World s = world("paper_case1");
-  LockstepRig rig(s.cfg, s.model, s.sc);
-  TelemetryRing ring;
-  rig.cycle().set_telemetry(&ring);
-  Collector collector(ring);
-  auto stats = std::make_unique<LoopStats>();
-  for (std::int64_t k = 0; k < 1000; ++k) {
-    rig.step(k);
-  }
-  rig.arm().delay_replies(kPeriod * 3 / 2, overruns, rig.clock());
-  RtLoop loop(rig.cycle(), rig.clock(), *stats, {kPeriod, 300});
-  loop.run();
-  EXPECT_EQ(stats->overruns, overruns);
-  EXPECT_EQ(stats->longest_overrun_streak, overruns);
-  std::vector<CycleRecord> recs = collector.finish();
+  RecordedRun run;
+  run.step_by_hand(1000);
+  run.rig.arm().delay_replies(kPeriod * 3 / 2, overruns, run.rig.clock());
+  std::vector<CycleRecord> recs = run.loop_until_stopped(300);
+  EXPECT_EQ(run.stats->overruns, overruns);
+  EXPECT_EQ(run.stats->longest_overrun_streak, overruns);
   fault_cycle = -1;
   for (const CycleRecord& r : recs) {
     if (r.supervisor_state == SupervisorState::fault) {
@@ -183,19 +187,12 @@ TEST(RtLoop, OverrunsInARowFaultAndZeroTheCommand) {
 }
 
 TEST(RtLoop, StopRequestBrakesWithinTheAccelerationLimitsThenEnds) {
-  World s = world("paper_case1");
-  LockstepRig rig(s.cfg, s.model, s.sc);
-  TelemetryRing ring;
-  rig.cycle().set_telemetry(&ring);
-  Collector collector(ring);
-  auto stats = std::make_unique<LoopStats>();
+  RecordedRun run;
   // Stop at t = 7 s, when the operator's sine has the camera moving at ~0.08 m/s.
   const std::int64_t stop_at = 1750;
-  RtLoop loop(rig.cycle(), rig.clock(), *stats, {kPeriod, stop_at});
-  loop.run();
-  const std::vector<CycleRecord>& recs = collector.finish();
+  const std::vector<CycleRecord>& recs = run.loop_until_stopped(stop_at);
   ASSERT_GT(recs.size(), static_cast<std::size_t>(stop_at + 1));
-  const control::ControllerParams& p = rig.params();
+  const control::ControllerParams& p = run.rig.params();
   const double T = p.period;
   const CycleRecord& before = recs[static_cast<std::size_t>(stop_at) - 1];
   ASSERT_GT(before.u.cwiseAbs().maxCoeff(), 0.02) << "the robot must be moving when stopped";
@@ -207,7 +204,7 @@ TEST(RtLoop, StopRequestBrakesWithinTheAccelerationLimitsThenEnds) {
       // 1e-12: the brake's scaling is exact up to rounding.
       ASSERT_LE(std::abs(du(j)), a * T + 1e-12) << "axis " << j << ", cycle " << i;
     }
-    const control::WheelVector dw = control::mecanum_wheel_speeds(s.model.base, du.tail<3>());
+    const control::WheelVector dw = control::mecanum_wheel_speeds(run.w.model.base, du.tail<3>());
     ASSERT_LE(dw.cwiseAbs().maxCoeff(), p.wheel_acceleration_limit * T + 1e-9) << "cycle " << i;
     EXPECT_NE(recs[i].stop_reasons & kStopRequested, 0u);
   }

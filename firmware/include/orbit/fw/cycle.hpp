@@ -111,7 +111,6 @@ class Cycle {
   void actuate() noexcept;
   void fill_record() noexcept;
   void reset_drives() noexcept;
-  bool near_known_obstacle(const Eigen::Vector2d& p_w) const noexcept;
 
   const control::RobotModel& model_;
   const control::ControllerParams params_;
