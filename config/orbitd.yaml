@@ -91,6 +91,20 @@ sensors:
     range_min: 0.02  # m, [0, 60]; must be < range_max
     range_max: 5.6   # m, (0, 60]
 
+# The object estimate from the wrist depth sensor (optional section; these are the defaults).
+# Per frame: the rays within roi_half_angle of the optical axis, inliers within a robust band of
+# their median range, the plane through them cut with the axis. Over time: estimates within
+# jump_threshold of the pivot are low-pass filtered, farther ones move it after jump_frames
+# agreeing frames; timeouts.object_lost without a confident frame -> orbit stops.
+object:
+  depth_offset: 0.0         # m, [0, 1]; pivot this far behind the seen surface, along the view
+  roi_half_angle: 0.14      # rad, [0.01, 0.5]; region of interest around the optical axis (8 deg)
+  min_inlier_fraction: 0.4  # [0.05, 1]; of the ROI's rays (holes count against it)
+  max_spread: 0.015         # m, [0.001, 0.2]; RMS residual of the inliers' plane
+  jump_threshold: 0.03      # m, [0.005, 1]
+  jump_frames: 3            # [1, 100]
+  filter_gain: 0.3          # [0.01, 1]; 1 = no filtering
+
 sim:
   joint_lag: 0.020             # s, [0, 1]; optional, default 0.020; joint velocity loop time constant
   base_lag: 0.05               # s, [0, 1]; wheel velocity loop time constant

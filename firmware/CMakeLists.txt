@@ -29,6 +29,11 @@ set_source_files_properties(src/cli.cpp PROPERTIES
 include(timing.cmake)
 target_link_libraries(orbit_fw PUBLIC orbit_timing Threads::Threads)
 
+# The base scanner's thread (SCIP driver), the scan memory, orbit-depthd (issue 8).
+include(scanner.cmake OPTIONAL)
+include(obstacles.cmake OPTIONAL)
+include(depthd/depthd.cmake OPTIONAL)
+
 add_executable(orbitd src/main.cpp)
 target_link_libraries(orbitd PRIVATE orbit_fw orbit_warnings)
 
@@ -40,7 +45,7 @@ target_sources(orbit_fw PRIVATE
 # The control cycle (issue 4).
 target_sources(orbit_fw PRIVATE
   src/cycle.cpp
-  src/scan_obstacles.cpp
+  src/ray_fan_object_point.cpp
   src/supervisor.cpp
   src/rt_loop.cpp
   src/run_log.cpp

@@ -13,3 +13,5 @@ target_link_libraries(orbit_hal PUBLIC orbit_control PRIVATE orbit_warnings)
 # The CAN socket transport (its own file so its sources are listed in one place).
 include(${CMAKE_CURRENT_SOURCE_DIR}/can_transport.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/scip.cmake OPTIONAL)
+# The wrist depth datagram and its Unix socket receiver/sender (orbit-depthd -> orbitd).
+include(${CMAKE_CURRENT_SOURCE_DIR}/depth.cmake OPTIONAL)

@@ -17,3 +17,7 @@ target_link_libraries(orbit_sim PUBLIC orbit_hal orbit_control PRIVATE orbit_war
 
 # The TMCL drive emulator (library + orbit-drive-emu): sources listed in emulator.cmake.
 include(${CMAKE_CURRENT_SOURCE_DIR}/emulator.cmake)
+# The SCIP 2.0 scanner emulator on a pseudo-terminal (orbit_scip_emu, orbit-scip-emu).
+include(${CMAKE_CURRENT_SOURCE_DIR}/scip_emulator.cmake OPTIONAL)
+# Synthetic depth images of the scene (orbit_depth_image), for the depth pipeline's tests.
+include(${CMAKE_CURRENT_SOURCE_DIR}/depth_image.cmake OPTIONAL)

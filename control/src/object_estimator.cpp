@@ -64,6 +64,9 @@ std::string_view ObjectEstimatorConfig::validate() const noexcept {
   if (!(lost_timeout_ns > 0)) {
     return "lost_timeout_ns: must be > 0";
   }
+  if (!(depth_offset >= 0.0 && depth_offset <= 1.0)) {
+    return "depth_offset: must be in [0, 1] m";
+  }
   return {};
 }
 
@@ -189,9 +192,18 @@ void ObjectEstimator::reset() noexcept {
 const ObjectEstimate& ObjectEstimator::update(std::span<const DepthRay> rays,
                                               const Eigen::Isometry3d& T_w_e,
                                               std::int64_t stamp_ns) noexcept {
-  state_.measurement = measure_surface_point(config_, rays, ws_);
+  return update(measure_surface_point(config_, rays, ws_), T_w_e, stamp_ns);
+}
+
+const ObjectEstimate& ObjectEstimator::update(const DepthMeasurement& measurement,
+                                              const Eigen::Isometry3d& T_w_e,
+                                              std::int64_t stamp_ns) noexcept {
+  state_.measurement = measurement;
+  state_.recentred = false;
   // Without a usable pose the measurement cannot be placed in the world: treat it as none.
-  const bool confident = state_.measurement.confident && finite(T_w_e);
+  const double seen = state_.measurement.p_e.norm();
+  const bool confident = state_.measurement.confident && finite(T_w_e) &&
+                         state_.measurement.p_e.allFinite() && seen > 0.0;
 
   if (!confident) {
     // Hysteresis needs consecutive agreeing frames: a gap restarts the count.
@@ -202,7 +214,8 @@ const ObjectEstimate& ObjectEstimator::update(std::span<const DepthRay> rays,
     return state_;
   }
 
-  const Eigen::Vector3d p_w = T_w_e * state_.measurement.p_e;
+  const Eigen::Vector3d p_e = state_.measurement.p_e * ((seen + config_.depth_offset) / seen);
+  const Eigen::Vector3d p_w = T_w_e * p_e;
   has_confident_ = true;
   last_confident_ns_ = stamp_ns;
 
@@ -213,6 +226,7 @@ const ObjectEstimate& ObjectEstimator::update(std::span<const DepthRay> rays,
     state_.has_pivot = true;
     state_.lost = false;
     state_.pending_frames = 0;
+    state_.recentred = recentre_;
     recentre_ = false;
     return state_;
   }

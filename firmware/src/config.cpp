@@ -114,6 +114,14 @@ const std::vector<Field>& schema() {
     {"operator.turbo_factor", closed(1.0, 5.0), "2.0", SetReal{[](C& c, double v) { c.operator_input.turbo_factor = v; }}},
     {"operator.status_rate", closed(1.0, 100.0), "20", SetReal{[](C& c, double v) { c.operator_input.status_rate = v; }}},
 
+    {"object.depth_offset", closed(0.0, 1.0), "0.0", SetReal{[](C& c, double v) { c.object.depth_offset = v; }}},
+    {"object.roi_half_angle", closed(0.01, 0.5), "0.14", SetReal{[](C& c, double v) { c.object.roi_half_angle = v; }}},
+    {"object.min_inlier_fraction", closed(0.05, 1.0), "0.4", SetReal{[](C& c, double v) { c.object.min_inlier_fraction = v; }}},
+    {"object.max_spread", closed(0.001, 0.2), "0.015", SetReal{[](C& c, double v) { c.object.max_spread = v; }}},
+    {"object.jump_threshold", closed(0.005, 1.0), "0.03", SetReal{[](C& c, double v) { c.object.jump_threshold = v; }}},
+    {"object.jump_frames", closed(1, 100), "3", SetInt{[](C& c, std::int64_t v) { c.object.jump_frames = static_cast<int>(v); }}},
+    {"object.filter_gain", closed(0.01, 1.0), "0.3", SetReal{[](C& c, double v) { c.object.filter_gain = v; }}},
+
     {"can.arm_interface", {}, "can0", SetName{[](C& c, std::string v, int) { c.can.arm_interface = std::move(v); }}},
     {"can.base_interface", {}, "can1", SetName{[](C& c, std::string v, int) { c.can.base_interface = std::move(v); }}},
     {"can.bitrate", closed(10000, 1000000), "1000000", SetInt{[](C& c, std::int64_t v) { c.can.bitrate = static_cast<int>(v); }}},

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <cstdint>
+#include <string>
+
+#include "orbit/fw/config_error.hpp"
 
 namespace orbit::fw {
 
@@ -62,6 +65,24 @@ SupervisorLimits supervisor_limits_from(const OrbitdConfig& cfg) {
   l.drive_missed_cycles = cfg.timeouts.drive_missed_cycles;
   l.overrun_fault_count = cfg.loop.overrun_fault_count;
   return l;
+}
+
+control::ObjectEstimatorConfig object_estimator_config_from(const OrbitdConfig& cfg) {
+  control::ObjectEstimatorConfig e;
+  e.min_range = cfg.sensors.wrist_depth.range_min;
+  e.max_range = cfg.sensors.wrist_depth.range_max;
+  e.lost_timeout_ns = static_cast<std::int64_t>(std::llround(cfg.timeouts.object_lost * 1e9));
+  e.depth_offset = cfg.object.depth_offset;
+  e.roi_half_angle = cfg.object.roi_half_angle;
+  e.min_inlier_fraction = cfg.object.min_inlier_fraction;
+  e.max_spread = cfg.object.max_spread;
+  e.jump_threshold = cfg.object.jump_threshold;
+  e.jump_frames = cfg.object.jump_frames;
+  e.filter_gain = cfg.object.filter_gain;
+  if (const std::string_view why = e.validate(); !why.empty()) {
+    throw ConfigError(cfg.source + ": object: " + std::string(why));
+  }
+  return e;
 }
 
 }  // namespace orbit::fw

@@ -50,7 +50,9 @@ Cycle::Cycle(const control::RobotModel& model, const control::ControllerParams& 
       dev_(devices),
       options_(options),
       controller_(model_, params_),
-      supervisor_(options.supervisor) {}
+      estimator_(options.object_estimator),
+      supervisor_(options.supervisor),
+      scan_memory_(options.scan_memory) {}
 
 bool Cycle::start() noexcept {
   if (dev_.arm.enable(true) != hal::IoResult::ok || dev_.base.enable(true) != hal::IoResult::ok) {
@@ -60,9 +62,13 @@ bool Cycle::start() noexcept {
   if (!arm_fresh_ || !base_fresh_) {
     return false;
   }
+  estimator_.reset();
+  scan_memory_.clear();
+  camera_poses_.clear();
   estimate();
   input_.mode = control::ControlMode::orbit;
   controller_.reset(state_, input_);
+  camera_poses_.push(dev_.clock.now_ns(), controller_.kinematics().T_w_e);
   u_.setZero();
   u_prev_.setZero();
   cycle_ = 0;
@@ -96,9 +102,12 @@ void Cycle::sample() noexcept {
   if (scan_fresh_) {
     last_usable_scan_ns_ = scan_.stamp_ns;
   }
-  // The object estimator (range sensing issue) consumes the wrist reading; its freshness already
-  // counts here, since orbiting on a frozen object estimate is safe only for so long.
-  wrist_fresh_ = dev_.wrist.read(wrist_) == hal::IoResult::ok && usable(wrist_);
+  // A depth frame counts as a usable reading whether or not it saw the object confidently: the
+  // sensor works, and the estimator's "object lost" judges the object. A frame whose numbers are
+  // not numbers is no reading (the source rejects those; this is the last line).
+  wrist_fresh_ = dev_.wrist.read(wrist_) == hal::IoResult::ok &&
+                 wrist_.measurement.p_e.allFinite() && std::isfinite(wrist_.measurement.spread) &&
+                 std::isfinite(wrist_.measurement.median_range);
   if (wrist_fresh_) {
     last_usable_wrist_ns_ = wrist_.stamp_ns;
   }
@@ -118,8 +127,15 @@ void Cycle::estimate() noexcept {
       control::check_arm_configuration(model_.arm, state_.q, options_.configuration_tolerance);
   configuration_ok_ = q_check.ok() && control::base_pose_valid(state_.base);
   if (scan_fresh_) {
-    // Obstacle points are world-fixed: a scan stays valid as the base moves on.
-    scan_to_obstacles(scan_, model_, state_.base, obstacles_);
+    // Obstacles are world-fixed: a scan stays valid as the base moves on.
+    scan_memory_.integrate(scan_, model_, state_.base);
+  }
+  if (wrist_fresh_) {
+    // Placed with the camera pose of the frame's stamp (up to PoseHistory's 256 ms back).
+    Eigen::Isometry3d T_w_e = Eigen::Isometry3d::Identity();
+    if (camera_poses_.at(wrist_.stamp_ns, T_w_e)) {
+      estimator_.update(wrist_.measurement, T_w_e, wrist_.stamp_ns);
+    }
   }
 }
 
@@ -138,45 +154,60 @@ void Cycle::control() noexcept {
   if (recentre_requested_ns_ >= 0) {
     recentre();
   }
-  input_.pivot_w = options_.pivot_w;
-  input_.pivot_valid = options_.pivot_known;
+  const control::ObjectEstimate& object = estimator_.estimate();
+  if (options_.pivot_from_estimator) {
+    // A lost object keeps its last pivot (DESIGN §5: freeze the estimate); the supervisor stops
+    // orbiting about it.
+    input_.pivot_w = object.p_o_w;
+    input_.pivot_valid = object.has_pivot;
+  } else {
+    input_.pivot_w = options_.pivot_w;
+    input_.pivot_valid = options_.pivot_known;
+  }
   input_.object_footprint = options_.object_footprint;
   int n = 0;
   for (int i = 0; i < options_.known_obstacle_count && n < control::kMaxObstacles; ++i) {
     input_.obstacles[static_cast<std::size_t>(n++)] =
         options_.known_obstacles[static_cast<std::size_t>(i)];
   }
-  for (int i = 0; i < obstacles_.count && n < control::kMaxObstacles; ++i) {
-    input_.obstacles[static_cast<std::size_t>(n++)] =
-        obstacles_.points[static_cast<std::size_t>(i)];
-  }
-  input_.obstacle_count = n;
+  scan_obstacle_count_ = scan_memory_.nearest(
+      std::span<control::CircleObstacle>(input_.obstacles.data() + n,
+                                         static_cast<std::size_t>(control::kMaxObstacles - n)),
+      state_.base);
+  input_.obstacle_count = n + scan_obstacle_count_;
   if (!configuration_ok_) {
     // Kinematics of a NaN or impossible q mean nothing: the supervisor faults this cycle.
     u_.setZero();
     return;
   }
   u_ = controller_.step(state_, input_).u;
+  camera_poses_.push(record_.t_ns, controller_.kinematics().T_w_e);
 }
 
 void Cycle::recentre() noexcept {
-  // The request waits for the wrist sensor's next fresh reading (it runs slower than the loop),
-  // for at most kRecentreWindowNs: a pivot picked later than that is not what the operator saw.
+  // The request waits for the estimator's next confident frame (the camera runs slower than the
+  // loop), for at most kRecentreWindowNs: a pivot picked later than that is not what the operator
+  // saw, so the request is then dropped.
   constexpr std::int64_t kRecentreWindowNs = 500'000'000;
   if (record_.t_ns - recentre_requested_ns_ > kRecentreWindowNs) {
     recentre_requested_ns_ = -1;
+    estimator_.cancel_recentre();
     return;
   }
-  // Ray 0 of the wrist sensor is its optical axis ({e} x); the camera pose is the controller's
-  // from the previous step (one period old, while the arm moves at most a few mm in it).
-  if (!wrist_fresh_ || wrist_.count < 1 || !wrist_.rays[0].valid) {
+  if (record_.t_ns == recentre_requested_ns_) {
+    estimator_.request_recentre();
+    return;
+  }
+  if (!wrist_fresh_ || !estimator_.estimate().recentred) {
     return;
   }
   recentre_requested_ns_ = -1;
-  const double range = wrist_.rays[0].range;
-  options_.pivot_w = controller_.kinematics().T_w_e * Eigen::Vector3d(range, 0.0, 0.0);
-  options_.pivot_known = true;
-  controller_.orbit().set_r_d(range);  // no jump: orbit at the distance it sees now
+  options_.pivot_from_estimator = true;
+  // No jump: orbit at the distance it sees now (the camera pose one period old, while the arm
+  // moves at most a few mm in it).
+  const double r =
+      (estimator_.estimate().p_o_w - controller_.kinematics().T_w_e.translation()).norm();
+  controller_.orbit().set_r_d(r);
   ++recentres_;
 }
 
@@ -193,6 +224,7 @@ void Cycle::supervise() noexcept {
   // A drive whose reply says "fault" but names no flag is faulted all the same.
   in.drive_faults = drive_faults_ | (drive_reported_fault_ ? hal::kFaultEmergencyStop : 0u);
   in.last_usable_range_ns = std::min(last_usable_scan_ns_, last_usable_wrist_ns_);
+  in.object_lost = options_.pivot_from_estimator && estimator_.estimate().lost;
   in.configuration_ok = configuration_ok_;
   in.controller_fallback = configuration_ok_ && (out.fallback || !u_.allFinite());
   in.qp_iteration_capped = configuration_ok_ && out.status == control::qp::Status::iteration_limit;
@@ -247,12 +279,15 @@ void Cycle::fill_record() noexcept {
   record_.drive_faults = drive_faults_;
   record_.counters = supervisor_.counters();
   record_.loop = loop_;
-  record_.pivot_w = options_.pivot_w;
+  record_.pivot_w = input_.pivot_w;
   record_.camera_altitude = ks.T_w_e.translation().z();
-  record_.view_error = control::view_error(ks, options_.pivot_w);
+  record_.view_error = control::view_error(ks, input_.pivot_w);
   record_.roll_error = ks.T_w_e.linear().col(1).z();
-  record_.r = (options_.pivot_w - ks.T_w_e.translation()).norm();
-  record_.obstacle_count = obstacles_.count;
+  record_.r = (input_.pivot_w - ks.T_w_e.translation()).norm();
+  record_.obstacle_count = scan_obstacle_count_;
+  record_.object_confident = estimator_.estimate().measurement.confident;
+  record_.object_lost = estimator_.estimate().lost;
+  record_.pivot_estimated = options_.pivot_from_estimator;
 }
 
 void Cycle::step(const LoopStatus& loop) noexcept {

@@ -16,7 +16,8 @@ void write_run_log_header(std::ostream& os) {
         "stop_reasons,fallback,safety_saturated,obstacle_points,"
         "t_sample_ns,t_estimate_ns,t_control_ns,t_supervise_ns,t_actuate_ns,t_record_ns,"
         "state,fault_causes,drive_faults,wake_latency_ns,overrun_streak,qp_fallbacks,"
-        "arm_feedback_missed,base_feedback_missed,cmd_t,engaged\n";
+        "arm_feedback_missed,base_feedback_missed,cmd_t,engaged,"
+        "pivot_x,pivot_y,pivot_z,pivot_estimated,object_confident,object_lost\n";
 }
 
 void write_run_log_row(std::ostream& os, const CycleRecord& rec, const RunLogContext& context,
@@ -62,6 +63,9 @@ void write_run_log_row(std::ostream& os, const CycleRecord& rec, const RunLogCon
   // the same time base as t: the command-to-setpoint latency is read off these.
   os << ',' << 1e-9 * static_cast<double>(rec.command.stamp_ns - context.t0_ns) << ','
      << (rec.command.engaged ? 1 : 0);
+  os << ',' << rec.pivot_w.x() << ',' << rec.pivot_w.y() << ',' << rec.pivot_w.z() << ','
+     << (rec.pivot_estimated ? 1 : 0) << ',' << (rec.object_confident ? 1 : 0) << ','
+     << (rec.object_lost ? 1 : 0);
   os << '\n';
 }
 

@@ -493,7 +493,8 @@ YAML::Node load_document(const std::string& path) {
 
 Scenario load_scenario(const std::string& path) {
   const Entry doc{&path, load_document(path), std::string(kDocument), 1};
-  const Map root(doc, {"duration", "period", "mode", "robot", "scene", "limits", "operator"});
+  const Map root(doc,
+                 {"duration", "period", "mode", "pivot", "robot", "scene", "limits", "operator"});
   Scenario s;
   s.source = path;
 
@@ -507,6 +508,10 @@ Scenario load_scenario(const std::string& path) {
   }
   s.mode =
       word(root.get("mode"), {"orbit", "pan"}) == "orbit" ? ScenarioMode::orbit : ScenarioMode::pan;
+  if (const auto pivot = root.find("pivot")) {
+    s.pivot = word(*pivot, {"known", "estimated"}) == "known" ? ScenarioPivot::known
+                                                              : ScenarioPivot::estimated;
+  }
   parse_robot(root.get("robot"), s);
   parse_scene(root.get("scene"), s);
   parse_limits(root.get("limits"), s);

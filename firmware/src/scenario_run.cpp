@@ -125,6 +125,8 @@ CycleOptions known_scene(const OrbitdConfig& cfg, const Scenario& sc, const sim:
   options.supervisor = supervisor_limits_from(cfg);
   options.pivot_w = sc.cube_center;
   options.pivot_known = true;
+  options.pivot_from_estimator = sc.pivot == ScenarioPivot::estimated;
+  options.object_estimator = object_estimator_config_from(cfg);
   for (int i = 0; i < scene.cylinder_count(); ++i) {
     const sim::Cylinder& c = scene.cylinder(i);
     options.known_obstacles[static_cast<std::size_t>(options.known_obstacle_count++)] = {
@@ -165,6 +167,8 @@ LockstepRig::LockstepRig(const OrbitdConfig& cfg, const control::RobotModel& mod
       arm_(simulator_),
       base_(simulator_),
       wrist_(simulator_),
+      object_config_(object_estimator_config_from(cfg)),
+      wrist_object_(wrist_, object_config_),
       scanner_(simulator_),
       clock_(make_clock(simulator_, clock)),
       operator_(sc, clock_->now_ns()),
@@ -180,8 +184,10 @@ LockstepRig::LockstepRig(const OrbitdConfig& cfg, const control::RobotModel& mod
     arm = mirrored_arm_.get();
     base = mirrored_base_.get();
   }
+  hal::ObjectPointSensor& wrist = drives.wrist != nullptr ? *drives.wrist : wrist_object_;
+  hal::RangeSensor& scanner = drives.scanner != nullptr ? *drives.scanner : scanner_;
   cycle_ = std::make_unique<Cycle>(model_, params_,
-                                   CycleDevices{*arm, *base, wrist_, scanner_, *clock_, op},
+                                   CycleDevices{*arm, *base, wrist, scanner, *clock_, op},
                                    known_scene(cfg, sc, simulator_.scene()));
   if (!cycle_->start()) {
     throw ConfigError(sc.source + (drives.arm != nullptr

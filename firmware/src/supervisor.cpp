@@ -95,6 +95,9 @@ SupervisorDecision Supervisor::update(const SupervisorInputs& in) noexcept {
   if (in.now_ns - in.last_usable_range_ns > limits_.range_stale_timeout_ns) {
     reasons |= kStopRange;
   }
+  if (in.object_lost && in.mode == control::ControlMode::orbit) {
+    reasons |= kStopObjectLost;
+  }
   if (in.stop_requested) {
     reasons |= kStopRequested;
   }
@@ -109,6 +112,7 @@ SupervisorDecision Supervisor::update(const SupervisorInputs& in) noexcept {
       state_ = SupervisorState::stopping;
       counters_.operator_stops += (reasons & kStopOperator) != 0 ? 1 : 0;
       counters_.range_stops += (reasons & kStopRange) != 0 ? 1 : 0;
+      counters_.object_lost_stops += (reasons & kStopObjectLost) != 0 ? 1 : 0;
     }
     if (state_ == SupervisorState::stopping && in.at_rest) {
       state_ = SupervisorState::idle;

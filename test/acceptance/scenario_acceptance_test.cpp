@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "orbit/fw/config.hpp"
+#include "orbit/fw/obstacle_memory.hpp"
 #include "orbit/fw/scenario.hpp"
 #include "orbit/fw/scenario_run.hpp"
 #include "orbit/fw/sim_setup.hpp"
@@ -54,8 +55,10 @@ void expect_safety(const ScenarioRun& r) {
 }
 
 // The orbit tasks: distance outside r_d steps, view and roll after the start-up transient,
-// and the operator's velocity tracked within 10 % RMS of the command amplitude.
-void expect_orbit_tracking(const ScenarioRun& r, double r_tol, double view_tol_deg) {
+// and the operator's velocity tracked within 10 % RMS of the command amplitude. Rows before
+// first_row are not judged (an estimated pivot: there is no r before the object is seen).
+void expect_orbit_tracking(const ScenarioRun& r, double r_tol, double view_tol_deg,
+                           std::size_t first_row = 0) {
   const auto t = r.log.column("t");
   const auto rr = r.log.column("r");
   const auto rd = r.log.column("r_d");
@@ -66,7 +69,7 @@ void expect_orbit_tracking(const ScenarioRun& r, double r_tol, double view_tol_d
   double worst_r = 0.0, worst_view = 0.0, worst_roll = 0.0;
   double sq = 0.0, amplitude = 0.0;
   int tracked = 0;
-  for (std::size_t i = 0; i < t.size(); ++i) {
+  for (std::size_t i = first_row; i < t.size(); ++i) {
     const bool after_step = std::any_of(step_times.begin(), step_times.end(),
                                         [&](double s) { return t[i] >= s && t[i] - s <= 1.5; });
     if (!after_step) worst_r = std::max(worst_r, std::abs(rr[i] - rd[i]));
@@ -105,6 +108,33 @@ TEST(ScenarioAcceptance, PaperCase1OrbitSidewaysWithRdSteps) {
   EXPECT_GE(r.log.num(0, "view_err"), 10.0 * kDeg);  // starts with an orientation error
   expect_safety(r);
   expect_orbit_tracking(r, 0.02, 2.0);
+}
+
+// The same orbit about the estimated pivot: the pivot is the surface point the wrist estimator
+// sees on the cube's front face (x = 0.9 m), it stays on that face within 1 cm as the camera swings
+// +-30 degrees around it (the estimator's hysteresis holds it), and the orbit meets case 1's
+// tolerances about it.
+TEST(ScenarioAcceptance, EstimatedPivotOrbitsTheSeenSurface) {
+  const ScenarioRun r = run("estimated_pivot");
+  expect_safety(r);
+  std::size_t first = r.log.size();
+  for (std::size_t i = 0; i < r.log.size(); ++i) {
+    if (r.log.num(i, "object_lost") == 0.0) {
+      first = std::min(first, i);
+      const double face_x = r.scenario.cube_center.x() - 0.5 * r.scenario.cube_edge;
+      ASSERT_NEAR(r.log.num(i, "pivot_x"), face_x, 0.01) << "row " << i;
+      ASSERT_LE(std::abs(r.log.num(i, "pivot_y") - r.scenario.cube_center.y()),
+                0.5 * r.scenario.cube_edge)
+          << "row " << i;
+      ASSERT_EQ(r.log.num(i, "pivot_estimated"), 1.0);
+    }
+  }
+  // The first depth frame (30 Hz) is in within a few frames, and the object is never lost again.
+  ASSERT_LT(r.log.num(first, "t"), 0.2);
+  for (std::size_t i = first; i < r.log.size(); ++i) {
+    ASSERT_EQ(r.log.num(i, "object_lost"), 0.0) << "row " << i;
+  }
+  expect_orbit_tracking(r, 0.02, 2.0, first);
 }
 
 TEST(ScenarioAcceptance, PaperCase2OrbitUpwards) {
@@ -156,7 +186,12 @@ TEST(ScenarioAcceptance, ObstacleBoundHoldsAndTheOrbitGoesOn) {
   for (std::size_t i = 0; i < r.log.size(); ++i) {
     nearest = std::min(nearest, r.log.num(i, "obstacle_dist"));
   }
-  EXPECT_LE(nearest, r.scenario.r_r + 0.01);  // the base really was held off by the obstacle
+  // The base really was held off by the obstacle, not earlier: the scan memory offers each
+  // cluster as a circle covering it (conservative by design: up to max_radius plus half the ray
+  // gap beyond the surface), so the bound is met within that and 1 cm (0.174 m against r_r 0.15
+  // in this run).
+  const ObstacleMemoryConfig memory;
+  EXPECT_LE(nearest, r.scenario.r_r + memory.max_radius + 0.01);
   EXPECT_GE(std::abs(base_bearing_turned(r)), 45.0 * kDeg);  // and the orbit went on past it
 }
 

@@ -493,6 +493,51 @@ TEST(ObjectEstimatorFilter, RecentreTakesTheCurrentEstimateAtOnce) {
   EXPECT_NEAR(est.estimate().p_o_w.x(), 0.8, 1e-9);
 }
 
+// The measurement overload (a frame measured elsewhere: orbit-depthd) is the same filter: the
+// same frames give bit-identical estimates either way.
+TEST(ObjectEstimatorFilter, MeasuredFramesGiveTheSameEstimatesAsRays) {
+  ObjectEstimator from_rays;
+  ObjectEstimator from_measurements;
+  DepthWorkspace ws;
+  std::int64_t t = 0;
+  const Eigen::Isometry3d T = camera_pose({0.1, -0.2, 0.3}, deg(10), deg(-5));
+  for (const double depth : {1.0, 1.01, 1.5, 1.5, 1.5, 0.9, 0.0}) {
+    const PlaneFan f = depth > 0.0 ? plane_fan(depth) : no_return();
+    t += 33 * kMs;
+    const ObjectEstimate& a = from_rays.update(f.rays, T, t);
+    const ObjectEstimate& b =
+        from_measurements.update(measure_surface_point(from_rays.config(), f.rays, ws), T, t);
+    ASSERT_EQ(a.p_o_w, b.p_o_w) << depth;
+    ASSERT_EQ(a.lost, b.lost);
+    ASSERT_EQ(a.pending_frames, b.pending_frames);
+  }
+}
+
+// depth_offset puts the pivot behind the seen surface along the line of sight (DESIGN §4); the
+// re-centre that takes a frame says so once.
+TEST(ObjectEstimatorFilter, DepthOffsetPlacesThePivotBehindTheSurfaceAlongTheView) {
+  ObjectEstimatorConfig c;
+  c.depth_offset = 0.1;
+  ObjectEstimator est(c);
+  const Eigen::Isometry3d T = camera_pose({0.5, 0.5, 0.4}, deg(30), deg(-20));
+  const ObjectEstimate& e = est.update(plane_fan(0.8).rays, T, 33 * kMs);
+  ASSERT_TRUE(e.has_pivot);
+  // The surface point on the axis is 0.8 m along {e} x; the pivot 0.9 m.
+  EXPECT_LT((e.p_o_w - T * Eigen::Vector3d(0.9, 0.0, 0.0)).norm(), 1e-9);
+  EXPECT_FALSE(e.recentred);
+  est.request_recentre();
+  EXPECT_TRUE(est.update(plane_fan(0.6).rays, T, 66 * kMs).recentred);
+  EXPECT_LT((est.estimate().p_o_w - T * Eigen::Vector3d(0.7, 0.0, 0.0)).norm(), 1e-9);
+  EXPECT_FALSE(est.update(plane_fan(0.6).rays, T, 99 * kMs).recentred);
+  // A cancelled request is not carried out by a later frame.
+  est.request_recentre();
+  est.cancel_recentre();
+  est.update(plane_fan(0.9).rays, T, 132 * kMs);
+  EXPECT_LT((est.estimate().p_o_w - T * Eigen::Vector3d(0.7, 0.0, 0.0)).norm(), 1e-9);
+  c.depth_offset = -0.01;
+  EXPECT_EQ(c.validate(), "depth_offset: must be in [0, 1] m");
+}
+
 TEST(ObjectEstimatorFilter, NonFinitePoseIsNoEstimate) {
   ObjectEstimator est;
   Eigen::Isometry3d bad = kIdentity;

@@ -53,3 +53,8 @@ add_test(NAME OrbitdExe.BadArgumentExitsWith2
 add_test(NAME OrbitdExe.CheckConfigShipped
   COMMAND $<TARGET_FILE:orbitd> --check-config --config ${PROJECT_SOURCE_DIR}/config/orbitd.yaml)
 set_tests_properties(OrbitdExe.CheckConfigShipped PROPERTIES PASS_REGULAR_EXPRESSION "orbitd.yaml: valid")
+
+# The wrist camera's pose history and the simulator's ray fan as an object-point sensor.
+add_executable(test_firmware_object_point object_point_test.cpp)
+target_link_libraries(test_firmware_object_point PRIVATE orbit_fw GTest::gtest_main orbit_warnings)
+gtest_discover_tests(test_firmware_object_point)

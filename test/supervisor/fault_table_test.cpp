@@ -114,6 +114,8 @@ struct Sample {
   control::ArmVector q_measured = control::ArmVector::Zero();
   double camera_altitude = 0.0;
   int obstacle_count = 0;
+  Eigen::Vector3d pivot_w = Eigen::Vector3d::Zero();
+  bool object_lost = false;
   control::ArmVector true_qd = control::ArmVector::Zero();
   control::WheelVector true_wheel_velocity = control::WheelVector::Zero();
 };
@@ -125,8 +127,9 @@ const char* name(SupervisorState s) {
 struct Env {
   OrbitdConfig cfg;
   control::RobotModel model;
-  Scenario scenario;  // orbit_full_circle: the fault rows
-  Scenario floor;     // safety_floor: the operator drives the camera onto the altitude floor
+  Scenario scenario;   // orbit_full_circle: the fault rows
+  Scenario floor;      // safety_floor: the operator drives the camera onto the altitude floor
+  Scenario estimated;  // estimated_pivot: the pivot from the wrist depth estimator
 };
 
 const Env& env() {
@@ -137,6 +140,7 @@ const Env& env() {
     x.model = robot_model_from_config(x.cfg);
     x.scenario = load_scenario(dir + "/config/scenarios/orbit_full_circle.yaml");
     x.floor = load_scenario(dir + "/config/scenarios/safety_floor.yaml");
+    x.estimated = load_scenario(dir + "/config/scenarios/estimated_pivot.yaml");
     return x;
   }();
   return e;
@@ -189,6 +193,8 @@ class RigRun {
     s.q_measured = r.state.q;
     s.camera_altitude = r.camera_altitude;
     s.obstacle_count = r.obstacle_count;
+    s.pivot_w = r.pivot_w;
+    s.object_lost = r.object_lost;
     s.true_qd = rig_->simulator().qd();
     s.true_wheel_velocity = rig_->simulator().wheel_velocity();
     return s;
@@ -572,8 +578,8 @@ TEST(FaultTableQp, PersonInsideTheClearanceBesideKeepsTheWheelWindow) {
 }
 
 // ---- row 3: range sensor stale, NaN, no return ----------------------------------------------
-// "Hold r_d, freeze the object estimate": the pivot is still the scenario's known cube centre
-// (no wrist estimator yet), so only the freshness side of the row can be tested here.
+// "Hold r_d, freeze the object estimate": first the freshness side on the known pivot, then the
+// object side with the estimated pivot (FaultTableObject).
 
 // The stamp of the last reading a sensor delivered before cycle k_event: it measures once per
 // slot of its period, at the first read (one per cycle) inside the slot, stamped with that time.
@@ -647,6 +653,61 @@ void expect_range_fault_reaction(Sensor which, sim::RangeFault fault) {
   expect_resumes(run, period_ns / run.period_ns() + 1);
 }
 
+// The object side of row 3, with the pivot from the wrist estimator: a blinded camera (frames on
+// time, no return in any ray) or one sending NaN freezes the pivot exactly where it was; blinded,
+// orbit goes on about the frozen pivot until timeouts.object_lost has passed without a confident
+// frame, then stops safely ("object lost", not a FAULT); NaN is no reading at all, so the range
+// timeout stops it first. The camera back: the object is found at its next frame, orbit resumes.
+void expect_object_fault_reaction(sim::RangeFault fault, std::int64_t timeout_ns,
+                                  std::uint32_t reason) {
+  RigRun run(env().cfg, env().estimated);
+  run.run_until(kEventCycle);
+  const Sample& before = run.at(kEventCycle - 1);
+  ASSERT_EQ(before.state, SupervisorState::teleop_orbit);
+  ASSERT_FALSE(before.object_lost);
+  const std::int64_t wrist_period_ns = run.rig().simulator().config().wrist.period_ns;
+  const std::int64_t last_good = last_reading_before(run, kEventCycle, wrist_period_ns);
+  const Eigen::Vector3d pivot = before.pivot_w;
+  run.rig().wrist().set_fault(fault);
+  run.run_for(timeout_ns / run.period_ns() + 400);
+
+  std::int64_t k_react = -1;
+  for (std::int64_t k = kEventCycle; k < run.next_cycle(); ++k) {
+    const Sample& s = run.at(k);
+    ASSERT_EQ(s.pivot_w, pivot) << "cycle " << k << ": the pivot must stay frozen";
+    ASSERT_TRUE(s.u.allFinite()) << "cycle " << k;
+    // (The estimator's "lost" holds from the timeout on; the range timeout from just after it.)
+    if (s.t_ns - last_good < timeout_ns) {
+      ASSERT_EQ(s.stop_reasons, kStopNone) << "cycle " << k << ": no reaction within the timeout";
+    } else if (k_react < 0 && s.stop_reasons != kStopNone) {
+      k_react = k;
+    }
+  }
+  ASSERT_GE(k_react, 0);
+  // "Lost" is judged on the frames (30 Hz): within one frame period and a cycle of the timeout.
+  EXPECT_LE(run.at(k_react).t_ns - last_good, timeout_ns + wrist_period_ns + run.period_ns());
+  expect_safe_stop(run, k_react, run.next_cycle(), reason);
+  EXPECT_EQ(run.last().counters.faults, 0) << "a sensor stop is not a FAULT";
+
+  run.rig().wrist().set_fault(sim::RangeFault::none);
+  const std::int64_t k0 = run.next_cycle();
+  run.run_for(wrist_period_ns / run.period_ns() + 3);
+  EXPECT_EQ(run.last().state, SupervisorState::teleop_orbit);
+  EXPECT_FALSE(run.last().object_lost);
+  EXPECT_LE((run.last().pivot_w - pivot).norm(), 0.03) << "the same face is found again";
+  EXPECT_GT(run.next_cycle(), k0);
+}
+
+TEST(FaultTableObject, WristBlindedKeepsThePivotThenStopsOrbitWhenTheObjectIsLost) {
+  const std::int64_t lost_ns = std::llround(env().cfg.timeouts.object_lost * 1e9);
+  expect_object_fault_reaction(sim::RangeFault::no_return, lost_ns, kStopObjectLost);
+}
+
+TEST(FaultTableObject, WristNanKeepsThePivotAndStopsAfterTheRangeTimeout) {
+  expect_object_fault_reaction(
+      sim::RangeFault::nan, supervisor_limits_from(env().cfg).range_stale_timeout_ns, kStopRange);
+}
+
 TEST(FaultTableRange, ScannerStaleStopsAfterTheTimeoutThenResumes) {
   expect_range_fault_reaction(Sensor::scanner, sim::RangeFault::stale);
 }
@@ -666,8 +727,9 @@ TEST(FaultTableRange, WristNanStopsAfterTheTimeoutThenResumes) {
 // no_return is not a fault: every ray without an echo is what a scanner reports when nothing is
 // within its range (an open room beyond 5.6 m), and the URG reports exactly that per ray; the
 // reading itself arrived on time and is well formed. Stopping on it would stop the robot in
-// every open space. What it does change: the scanner contributes no obstacle points while it
-// lasts (the known obstacles of the static map still do).
+// every open space. Nor does it clear the scan memory: a ray without an echo proves no free space
+// (a black or glossy surface returns nothing either), so what was seen stays offered until the
+// memory's time runs out.
 TEST(FaultTableRange, ScannerNoReturnIsNotAFault) {
   RigRun run;
   run.run_until(kEventCycle);
@@ -679,7 +741,8 @@ TEST(FaultTableRange, ScannerNoReturnIsNotAFault) {
     ASSERT_EQ(run.at(k).state, SupervisorState::teleop_orbit) << "cycle " << k;
     ASSERT_EQ(run.at(k).stop_reasons, kStopNone) << "cycle " << k;
   }
-  EXPECT_EQ(run.last().obstacle_count, 0);
+  EXPECT_EQ(run.last().obstacle_count, run.at(kEventCycle - 1).obstacle_count);
+  EXPECT_GT(run.last().obstacle_count, 0);
 }
 
 // ---- row 4: drive feedback missing -------------------------------------------------------------
@@ -943,11 +1006,13 @@ TEST(FaultTableConfiguration, ArmAngleFarBeyondItsLimitFaultsAtOnce) {
   options.supervisor = supervisor_limits_from(env().cfg);
   options.pivot_w = env().scenario.cube_center;
   options.pivot_known = true;
+  options.pivot_from_estimator = false;
   options.object_footprint =
       control::square_polygon(env().scenario.cube_center.head<2>(), 0.5 * env().scenario.cube_edge,
                               env().scenario.cube_yaw);
   Cycle cycle(env().model, rig.params(),
-              CycleDevices{arm, rig.base(), rig.wrist(), rig.scanner(), rig.clock(), op}, options);
+              CycleDevices{arm, rig.base(), rig.wrist_object(), rig.scanner(), rig.clock(), op},
+              options);
   ASSERT_TRUE(cycle.start());
   const std::int64_t t0 = rig.simulator().time_ns();
   auto step = [&](std::int64_t k) {

@@ -170,6 +170,33 @@ TEST_F(SupervisorTest, StaleRangeDataStopsOnlyBeyondItsTimeout) {
   EXPECT_EQ(sup_.counters().operator_stops, 0);
 }
 
+// Orbiting needs the object: lost, orbit stops (counted); pan is robot-centric and stays allowed,
+// so the operator can look for the object again; found again, orbit resumes.
+TEST_F(SupervisorTest, ObjectLostStopsOrbitButNotPan) {
+  SupervisorInputs in = next();
+  in.object_lost = true;
+  SupervisorDecision d = step(in);
+  EXPECT_EQ(d.action, SupervisorAction::brake);
+  EXPECT_EQ(d.stop_reasons, kStopObjectLost);
+  EXPECT_EQ(sup_.state(), SupervisorState::stopping);
+  EXPECT_EQ(sup_.counters().object_lost_stops, 1);
+  EXPECT_EQ(sup_.counters().range_stops, 0);
+
+  in = next();
+  in.object_lost = true;
+  in.mode = control::ControlMode::pan;
+  d = step(in);
+  EXPECT_EQ(d.action, SupervisorAction::follow);
+  EXPECT_EQ(d.stop_reasons, kStopNone);
+  EXPECT_EQ(sup_.state(), SupervisorState::teleop_pan);
+
+  in = next();
+  d = step(in);  // orbit, object found
+  EXPECT_EQ(d.action, SupervisorAction::follow);
+  EXPECT_EQ(sup_.state(), SupervisorState::teleop_orbit);
+  EXPECT_EQ(sup_.counters().object_lost_stops, 1);
+}
+
 TEST_F(SupervisorTest, OperatorBackDuringStoppingResumesTeleop) {
   SupervisorInputs in = next();
   in.operator_engaged = false;

@@ -85,9 +85,10 @@ std::string state_words(std::uint8_t state) {
 }
 
 std::string stop_reason_words(std::uint32_t bits) {
-  static constexpr std::array<BitName, 5> kNames{{
+  static constexpr std::array<BitName, 6> kNames{{
       {fw::kStopOperator, "operator (deadman released or commands too old)"},
       {fw::kStopRange, "range sensor without a usable reading"},
+      {fw::kStopObjectLost, "object lost: no confident depth estimate"},
       {fw::kStopController, "QP gave no usable command"},
       {fw::kStopRequested, "orbitd is shutting down"},
       {fw::kStopFault, "fault"},

@@ -51,6 +51,9 @@ struct ObjectEstimatorConfig {
   double filter_gain = 0.3;  // (0, 1]: 1 = no filtering
   // No confident estimate for this long (stamp difference) -> lost.
   std::int64_t lost_timeout_ns = 500'000'000;
+  // The pivot lies this far behind the seen surface point, along the line of sight (DESIGN §4:
+  // the sensor sees the surface, the orbit turns about the object's inside; 0 = the surface).
+  double depth_offset = 0.0;  // m
 
   // Empty when valid; otherwise "key: what is wrong" (a static string, init time only).
   std::string_view validate() const noexcept;
@@ -93,6 +96,7 @@ struct ObjectEstimate {
   bool lost = true;        // true until the first confident estimate, and after the timeout
   Eigen::Vector3d p_o_w = Eigen::Vector3d::Zero();  // pivot (surface point), world
   int pending_frames = 0;          // consecutive far estimates seen (hysteresis counter)
+  bool recentred = false;          // this update carried out a re-centre request
   DepthMeasurement measurement{};  // this frame's
 };
 
@@ -105,8 +109,13 @@ class ObjectEstimator {
   // One frame: rays in {e}, the sensor pose in the world, the reading's stamp.
   const ObjectEstimate& update(std::span<const DepthRay> rays, const Eigen::Isometry3d& T_w_e,
                                std::int64_t stamp_ns) noexcept;
+  // The same with the frame already measured (measure_surface_point ran where the frame was:
+  // in orbit-depthd, or in the simulator's stand-in).
+  const ObjectEstimate& update(const DepthMeasurement& measurement, const Eigen::Isometry3d& T_w_e,
+                               std::int64_t stamp_ns) noexcept;
   // The operator's re-centre: the next confident estimate becomes the pivot at once.
   void request_recentre() noexcept { recentre_ = true; }
+  void cancel_recentre() noexcept { recentre_ = false; }
   void reset() noexcept;
 
   const ObjectEstimate& estimate() const noexcept { return state_; }

@@ -119,6 +119,18 @@ struct OperatorConfig {
   double status_rate = 0.0;        // Hz, status packets to the operator station
 };
 
+// The wrist depth object estimator (control::ObjectEstimatorConfig; its range limits come from
+// sensors.wrist_depth, its lost timeout from timeouts.object_lost).
+struct ObjectConfig {
+  double depth_offset = 0.0;         // m, pivot behind the seen surface along the line of sight
+  double roi_half_angle = 0.0;       // rad, rays within this angle of the optical axis
+  double min_inlier_fraction = 0.0;  // of the ROI's rays, for a confident frame
+  double max_spread = 0.0;           // m, RMS of the inliers' plane fit, for a confident frame
+  double jump_threshold = 0.0;       // m, farther estimates need jump_frames agreeing frames
+  int jump_frames = 0;
+  double filter_gain = 0.0;  // (0, 1], low-pass gain of estimates near the pivot
+};
+
 struct OrbitdConfig {
   std::string source;  // the file this was loaded from
   RobotConfig robot;
@@ -129,6 +141,7 @@ struct OrbitdConfig {
   SensorConfig sensors;
   CanConfig can;
   OperatorConfig operator_input;
+  ObjectConfig object;
   SimConfigValues sim;
 };
 

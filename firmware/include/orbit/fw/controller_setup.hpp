@@ -2,6 +2,7 @@
 #pragma once
 
 #include "orbit/control/controller_params.hpp"
+#include "orbit/control/object_estimator.hpp"
 #include "orbit/control/robot_model.hpp"
 #include "orbit/fw/config.hpp"
 #include "orbit/fw/supervisor.hpp"
@@ -13,5 +14,9 @@ control::ControllerParams controller_params_from(const OrbitdConfig& cfg,
 
 // The fault table's timeouts and thresholds (config `timeouts`, `loop.overrun_fault_count`).
 SupervisorLimits supervisor_limits_from(const OrbitdConfig& cfg);
+
+// The wrist estimator's parameters; throws ConfigError if they do not pass validate() (the loader
+// has range-checked each key, so this catches only combinations).
+control::ObjectEstimatorConfig object_estimator_config_from(const OrbitdConfig& cfg);
 
 }  // namespace orbit::fw

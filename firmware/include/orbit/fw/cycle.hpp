@@ -7,16 +7,19 @@
 #include <array>
 #include <cstdint>
 
+#include "orbit/control/object_estimator.hpp"
 #include "orbit/control/whole_body_controller.hpp"
 #include "orbit/fw/mailbox.hpp"
+#include "orbit/fw/obstacle_memory.hpp"
 #include "orbit/fw/operator_input.hpp"
 #include "orbit/fw/phase.hpp"
-#include "orbit/fw/scan_obstacles.hpp"
+#include "orbit/fw/pose_history.hpp"
 #include "orbit/fw/spsc_ring.hpp"
 #include "orbit/fw/supervisor.hpp"
 #include "orbit/hal/arm.hpp"
 #include "orbit/hal/base.hpp"
 #include "orbit/hal/clock.hpp"
+#include "orbit/hal/object_point_sensor.hpp"
 #include "orbit/hal/range_sensor.hpp"
 
 namespace orbit::fw {
@@ -24,7 +27,7 @@ namespace orbit::fw {
 struct CycleDevices {
   hal::Arm& arm;
   hal::Base& base;
-  hal::RangeSensor& wrist;
+  hal::ObjectPointSensor& wrist;  // the object measurement per depth frame
   hal::RangeSensor& scanner;
   hal::Clock& clock;
   OperatorSource& operator_source;
@@ -53,11 +56,14 @@ struct CycleRecord {
   SupervisorCounters counters;
   LoopStatus loop;
   Eigen::Vector3d pivot_w = Eigen::Vector3d::Zero();
-  double camera_altitude = 0.0;  // wrist camera origin above the floor, m
-  double view_error = 0.0;       // optical axis vs line to the pivot, rad
-  double roll_error = 0.0;       // e_z^w · e_y^e
-  double r = 0.0;                // camera origin to pivot, m
-  int obstacle_count = 0;        // obstacle points offered to the controller
+  double camera_altitude = 0.0;   // wrist camera origin above the floor, m
+  double view_error = 0.0;        // optical axis vs line to the pivot, rad
+  double roll_error = 0.0;        // e_z^w · e_y^e
+  double r = 0.0;                 // camera origin to pivot, m
+  int obstacle_count = 0;         // obstacle points offered to the controller
+  bool object_confident = false;  // the newest depth frame gave a confident object point
+  bool object_lost = true;        // the estimator's "object lost" (no confident frame for long)
+  bool pivot_estimated = false;   // pivot_w is the estimator's (else the configured one)
 };
 
 // The records on their way from the RT thread to the telemetry thread: 1024 cycles (4 s at
@@ -71,16 +77,23 @@ using StatusMailbox = Mailbox<CycleRecord>;
 inline constexpr int kMaxKnownObstacles = 32;
 
 struct CycleOptions {
-  // The orbit pivot in the world. The simulator knows the object (as V-REP did for the paper);
-  // the wrist-sensor estimator replaces this with a measured pivot (range sensing issue).
+  // Where the orbit pivot comes from: the wrist depth estimator (the robot), or pivot_w, an object
+  // point the simulator knows, as V-REP did for the paper (paper reproductions, controller tests).
+  // An operator's re-centre always switches to the estimator: the pivot is then what the camera
+  // sees on its axis.
+  bool pivot_from_estimator = true;
   Eigen::Vector3d pivot_w = Eigen::Vector3d::Zero();
   bool pivot_known = false;
-  double configuration_tolerance = 0.05;  // rad beyond a joint limit before q is refused
+  control::ObjectEstimatorConfig object_estimator;  // must have passed validate()
+  double configuration_tolerance = 0.05;            // rad beyond a joint limit before q is refused
   // A static map of known obstacles, offered to the controller every cycle ahead of the scanner's
   // points. The scanner sees 240 degrees at the front only: an obstacle the base has turned its
   // back on would otherwise drop out of the QP (the range sensing issue adds a scan memory).
   std::array<control::CircleObstacle, kMaxKnownObstacles> known_obstacles{};
   int known_obstacle_count = 0;
+  // The scanner's obstacles: clustered, remembered in the world while out of view (the scanner
+  // sees 240 degrees at the front), nearest to the footprint first. Must have passed validate().
+  ObstacleMemoryConfig scan_memory;
   control::ConvexPolygon object_footprint;  // the object as an obstacle for the base
   SupervisorLimits supervisor;              // timeouts and fault thresholds (config timeouts)
 };
@@ -108,6 +121,7 @@ class Cycle {
   void set_status(StatusMailbox* mailbox) noexcept { status_ = mailbox; }
   // Times the operator re-picked the pivot (OperatorInput::recentre with a depth reading).
   std::int64_t recentres() const noexcept { return recentres_; }
+  const control::ObjectEstimate& object_estimate() const noexcept { return estimator_.estimate(); }
   // True once a stop request has been carried out: the robot is at rest (IDLE) or in FAULT.
   bool stopped() const noexcept;
 
@@ -130,7 +144,9 @@ class Cycle {
   hal::ArmFeedback arm_fb_;
   hal::BaseFeedback base_fb_;
   hal::RangeReading scan_;
-  hal::RangeReading wrist_;
+  hal::ObjectPointReading wrist_;
+  control::ObjectEstimator estimator_;
+  PoseHistory camera_poses_;  // T_w_e per cycle, to place a depth frame at its own stamp
   bool arm_fresh_ = false;
   bool base_fresh_ = false;
   bool scan_fresh_ = false;
@@ -141,7 +157,8 @@ class Cycle {
   std::int64_t last_usable_wrist_ns_ = 0;
   LoopStatus loop_;
   Supervisor supervisor_;
-  ScanObstacles obstacles_;
+  ObstacleMemory scan_memory_;
+  int scan_obstacle_count_ = 0;  // offered to the controller this cycle
   control::RobotState state_;
   control::ControlInput input_;
   control::ControlVector u_ = control::ControlVector::Zero();       // sent this cycle

@@ -66,11 +66,18 @@ enum PanChannel : int { kPanVx = 0, kPanVy, kPanVz, kPanWx, kPanWy, kPanWz };
 inline constexpr std::array<std::string_view, 6> kPanChannelNames = {"vx", "vy", "vz",
                                                                      "wx", "wy", "wz"};
 
+// Where the orbit's pivot comes from. known: the cube's centre, which the simulator knows as
+// V-REP did for the paper (the paper's cases: their initial view is 16 degrees off the cube, so
+// the wrist camera first sees the floor beside it). estimated: the wrist depth estimator's
+// surface point, as on the robot.
+enum class ScenarioPivot { known, estimated };
+
 struct Scenario {
   std::string source;     // file path, for messages
   double duration = 0.0;  // s, > 0
   double period = 0.0;    // s, > 0, cycle_count(duration, period) ≤ kMaxScenarioCycles
   ScenarioMode mode = ScenarioMode::orbit;
+  ScenarioPivot pivot = ScenarioPivot::known;  // optional in the file
   // robot: initial base pose in the world and arm angles (within the URDF limits: checked by the
   // caller against the model, which the loader does not know).
   control::BasePose base;

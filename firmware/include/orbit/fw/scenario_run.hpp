@@ -11,6 +11,7 @@
 #include "orbit/fw/config.hpp"
 #include "orbit/fw/cycle.hpp"
 #include "orbit/fw/operator_input.hpp"
+#include "orbit/fw/ray_fan_object_point.hpp"
 #include "orbit/fw/scenario.hpp"
 #include "orbit/sim/sim_arm.hpp"
 #include "orbit/sim/sim_base.hpp"
@@ -32,9 +33,13 @@ class ScenarioOperator final : public OperatorSource {
 
 // Real drives instead of the simulated ones (--hal can): the rig's simulator then only carries the
 // scene and the range sensors, and follows the drives' feedback (mirrored_drives.hpp).
+// Real range sensors likewise (--scanner scip:…, --wrist depthd:…): each set one replaces the
+// simulator's own.
 struct ExternalDrives {
   hal::Arm* arm = nullptr;
   hal::Base* base = nullptr;
+  hal::ObjectPointSensor* wrist = nullptr;
+  hal::RangeSensor* scanner = nullptr;
 };
 
 enum class SimClock {
@@ -69,6 +74,7 @@ class LockstepRig {
   sim::SimArm& arm() noexcept { return arm_; }
   sim::SimBase& base() noexcept { return base_; }
   sim::SimWristDepth& wrist() noexcept { return wrist_; }
+  RayFanObjectPoint& wrist_object() noexcept { return wrist_object_; }
   sim::SimBaseScanner& scanner() noexcept { return scanner_; }
   hal::Clock& clock() noexcept { return *clock_; }
   std::int64_t period_ns() const noexcept { return period_ns_; }
@@ -84,6 +90,8 @@ class LockstepRig {
   sim::SimArm arm_;
   sim::SimBase base_;
   sim::SimWristDepth wrist_;
+  control::ObjectEstimatorConfig object_config_;
+  RayFanObjectPoint wrist_object_;  // the simulated fan measured as orbit-depthd would
   sim::SimBaseScanner scanner_;
   std::unique_ptr<hal::Clock> clock_;
   std::unique_ptr<hal::Arm> mirrored_arm_;    // --hal can only

@@ -3,7 +3,8 @@
 // carries it out, so every reaction is testable without a clock or devices.
 //
 //   BOOT ──started──▶ IDLE ──operator engaged──▶ TELEOP(orbit | pan) ──operator gone, sensors
-//                      ▲                              │  ▲              stale, stop request──┐
+//                      ▲                              │  ▲   stale, object lost (orbit only),
+//                      │                              │  │   stop request─────────────────────┐
 //                      └──────── at rest ◀── STOPPING ◀─┘  └──── operator back ───────────────┘
 //   any state ──drive fault, feedback lost N cycles, K overruns in a row, bad q──▶ FAULT
 //   FAULT ──reset request while the deadman is released and the causes are gone──▶ IDLE
@@ -30,6 +31,9 @@ enum StopReason : std::uint32_t {
   kStopController = 1u << 2,  // the QP gave no usable command (the controller brakes itself)
   kStopRequested = 1u << 3,   // SIGINT/SIGTERM: stop, then exit
   kStopFault = 1u << 4,       // FAULT: see the latched FaultCause bits
+  // Orbiting with the object lost (no confident wrist estimate for the estimator's lost timeout):
+  // the pivot is a memory, so orbit stops; pan (robot-centric) stays allowed to find it again.
+  kStopObjectLost = 1u << 5,
 };
 
 // What latched FAULT (several at once are possible).
@@ -59,6 +63,7 @@ struct SupervisorInputs {
   bool base_fresh = false;
   std::uint32_t drive_faults = 0;         // hal::DriveFault bits of all drives
   std::int64_t last_usable_range_ns = 0;  // oldest of the sensors' newest usable readings
+  bool object_lost = false;               // the wrist estimator reports the object lost
   bool configuration_ok = true;           // measured q and base pose usable
   bool controller_fallback = false;       // the QP gave no usable command
   bool qp_iteration_capped = false;       // some solve this cycle stopped at its iteration cap
@@ -81,9 +86,10 @@ struct SupervisorDecision {
 
 // Events counted since start (telemetry and the timing report).
 struct SupervisorCounters {
-  std::int64_t operator_stops = 0;  // TELEOP left because the operator was gone
-  std::int64_t range_stops = 0;     // TELEOP left because a range sensor was stale
-  std::int64_t qp_fallbacks = 0;    // cycles whose QP gave no usable command
+  std::int64_t operator_stops = 0;     // TELEOP left because the operator was gone
+  std::int64_t range_stops = 0;        // TELEOP left because a range sensor was stale
+  std::int64_t object_lost_stops = 0;  // TELEOP(orbit) left because the object was lost
+  std::int64_t qp_fallbacks = 0;       // cycles whose QP gave no usable command
   std::int64_t qp_iteration_caps = 0;
   std::int64_t arm_feedback_missed = 0;  // cycles without fresh arm feedback (last one reused)
   std::int64_t base_feedback_missed = 0;
