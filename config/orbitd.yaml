@@ -105,6 +105,18 @@ object:
   jump_frames: 3            # [1, 100]
   filter_gain: 0.3          # [0.01, 1]; 1 = no filtering
 
+# The base scanner's obstacles (optional section; these are the defaults). Each scan's points are
+# clustered; each cluster is offered as a circle covering it (never nearer than it is); clusters
+# are remembered in the world while the base turns away (the scanner sees 240 deg at the front),
+# cleared when a later ray sees through them, and forgotten after memory_time unseen.
+scan_memory:
+  max_points: 32       # [1, 32]; obstacles offered to the QP, nearest to the footprint first
+  cluster_radius: 0.05 # m, [0.005, 0.5]; neighbouring points closer than this are one cluster
+  max_radius: 0.02     # m, [0, 0.5]; a cluster is split beyond a circle of this radius
+  memory_time: 10.0    # s, [0.1, 600]; kept this long after it was last seen
+  clear_margin: 0.05   # m, [0, 1]; a ray must reach this far beyond an obstacle to clear it
+  max_distance: 2.0    # m, [0.1, 20]; from the footprint: farther obstacles are not kept
+
 sim:
   joint_lag: 0.020             # s, [0, 1]; optional, default 0.020; joint velocity loop time constant
   base_lag: 0.05               # s, [0, 1]; wheel velocity loop time constant

@@ -46,6 +46,7 @@ target_sources(orbit_fw PRIVATE
 target_sources(orbit_fw PRIVATE
   src/cycle.cpp
   src/ray_fan_object_point.cpp
+  src/range_sensor_setup.cpp
   src/supervisor.cpp
   src/rt_loop.cpp
   src/run_log.cpp

@@ -59,6 +59,11 @@ std::string usage_text() {
          "  --key FILE        the link's pre-shared key: 64 hex characters, mode 0600\n"
          "                    (orbit-ocu --new-key FILE writes one)\n"
          "  --mapping FILE    gamepad mapping (YAML) for --input joystick:\n"
+         "  --scanner SRC     the base laser of a real-clock run: scip:DEVICE (a Hokuyo URG over\n"
+         "                    SCIP 2.0, e.g. scip:/dev/ttyACM0) or sim (the simulator's, the\n"
+         "                    default)\n"
+         "  --wrist SRC       the wrist depth sensor of a real-clock run: depthd:SOCKET (orbitd\n"
+         "                    binds SOCKET, orbit-depthd --socket SOCKET sends to it) or sim\n"
          "  --calibrate-arm   youbot_driver's arm calibration (--hal can): every joint drives\n"
          "                    slowly into its end stop until the current threshold, then its\n"
          "                    encoder is zeroed. The arm MOVES INTO ITS HARD STOPS: clear its\n"
@@ -124,8 +129,8 @@ CliParse parse_cli(const std::vector<std::string>& args) {
   CliOptions& o = r.options;
   std::set<std::string> seen;
   const std::set<std::string_view> kTakesValue = {
-      "--config", "--hal",     "--duration", "--log", "--scenario", "--timing-run",
-      "--report", "--can-fds", "--input",    "--key", "--mapping"};
+      "--config",  "--hal",   "--duration", "--log",     "--scenario", "--timing-run", "--report",
+      "--can-fds", "--input", "--key",      "--mapping", "--scanner",  "--wrist"};
   const std::set<std::string_view> kFlags = {"--help",     "-h",      "--check-config", "--demo",
                                              "--lockstep", "--no-rt", "--calibrate-arm"};
 
@@ -184,6 +189,22 @@ CliParse parse_cli(const std::vector<std::string>& args) {
                        "'"};
       }
       o.input = value == "scenario" ? "" : value;
+    } else if (name == "--scanner") {
+      if (value.rfind("scip:", 0) != 0 && value != "sim") {
+        return {o, "--scanner: expected scip:DEVICE or sim, got '" + value + "'"};
+      }
+      o.scanner = value == "sim" ? "" : value.substr(5);
+      if (value != "sim" && o.scanner.empty()) {
+        return {o, "--scanner scip: needs a device path"};
+      }
+    } else if (name == "--wrist") {
+      if (value.rfind("depthd:", 0) != 0 && value != "sim") {
+        return {o, "--wrist: expected depthd:SOCKET or sim, got '" + value + "'"};
+      }
+      o.wrist = value == "sim" ? "" : value.substr(7);
+      if (value != "sim" && o.wrist.empty()) {
+        return {o, "--wrist depthd: needs a socket path"};
+      }
     } else if (name == "--key") {
       o.key = value;
     } else if (name == "--mapping") {
@@ -254,6 +275,11 @@ CliParse parse_cli(const std::vector<std::string>& args) {
   if (!o.input.empty() && !o.real_clock()) {
     return {o,
             "--input applies to real-clock runs only (--scenario without --lockstep, "
+            "--timing-run)"};
+  }
+  if ((!o.scanner.empty() || !o.wrist.empty()) && !o.real_clock()) {
+    return {o,
+            "--scanner and --wrist apply to real-clock runs only (--scenario without --lockstep, "
             "--timing-run)"};
   }
   if (udp && o.key.empty()) {

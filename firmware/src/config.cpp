@@ -122,6 +122,13 @@ const std::vector<Field>& schema() {
     {"object.jump_frames", closed(1, 100), "3", SetInt{[](C& c, std::int64_t v) { c.object.jump_frames = static_cast<int>(v); }}},
     {"object.filter_gain", closed(0.01, 1.0), "0.3", SetReal{[](C& c, double v) { c.object.filter_gain = v; }}},
 
+    {"scan_memory.max_points", closed(1, 32), "32", SetInt{[](C& c, std::int64_t v) { c.scan_memory.max_points = static_cast<int>(v); }}},
+    {"scan_memory.cluster_radius", closed(0.005, 0.5), "0.05", SetReal{[](C& c, double v) { c.scan_memory.cluster_radius = v; }}},
+    {"scan_memory.max_radius", closed(0.0, 0.5), "0.02", SetReal{[](C& c, double v) { c.scan_memory.max_radius = v; }}},
+    {"scan_memory.memory_time", closed(0.1, 600.0), "10.0", SetReal{[](C& c, double v) { c.scan_memory.memory_time = v; }}},
+    {"scan_memory.clear_margin", closed(0.0, 1.0), "0.05", SetReal{[](C& c, double v) { c.scan_memory.clear_margin = v; }}},
+    {"scan_memory.max_distance", closed(0.1, 20.0), "2.0", SetReal{[](C& c, double v) { c.scan_memory.max_distance = v; }}},
+
     {"can.arm_interface", {}, "can0", SetName{[](C& c, std::string v, int) { c.can.arm_interface = std::move(v); }}},
     {"can.base_interface", {}, "can1", SetName{[](C& c, std::string v, int) { c.can.base_interface = std::move(v); }}},
     {"can.bitrate", closed(10000, 1000000), "1000000", SetInt{[](C& c, std::int64_t v) { c.can.bitrate = static_cast<int>(v); }}},

@@ -85,4 +85,18 @@ control::ObjectEstimatorConfig object_estimator_config_from(const OrbitdConfig& 
   return e;
 }
 
+ObstacleMemoryConfig scan_memory_config_from(const OrbitdConfig& cfg) {
+  ObstacleMemoryConfig m;
+  m.max_points = cfg.scan_memory.max_points;
+  m.cluster_radius = cfg.scan_memory.cluster_radius;
+  m.max_radius = cfg.scan_memory.max_radius;
+  m.memory_time = cfg.scan_memory.memory_time;
+  m.clear_margin = cfg.scan_memory.clear_margin;
+  m.max_distance = cfg.scan_memory.max_distance;
+  if (const std::string_view why = m.validate(); !why.empty()) {
+    throw ConfigError(cfg.source + ": scan_memory: " + std::string(why));
+  }
+  return m;
+}
+
 }  // namespace orbit::fw

@@ -16,6 +16,7 @@
 #include "orbit/fw/gamepad/gamepad_mapping.hpp"
 #include "orbit/fw/joystick_input.hpp"
 #include "orbit/fw/link/key_file.hpp"
+#include "orbit/fw/range_sensor_setup.hpp"
 #include "orbit/fw/realtime_run.hpp"
 #include "orbit/fw/scenario.hpp"
 #include "orbit/fw/scenario_run.hpp"
@@ -136,6 +137,9 @@ int run_real_clock(const orbit::fw::CliOptions& opt, const orbit::fw::OrbitdConf
     ro.arm = &can->arm();
     ro.base = &can->base();
   }
+  const orbit::fw::RealRangeSensors sensors = orbit::fw::make_range_sensors(opt, cfg);
+  ro.scanner = sensors.scanner.get();
+  ro.wrist = sensors.wrist.get();
   ro.realtime = !opt.no_rt;
   ro.duration_s = opt.timing_run;
   ro.log_path = opt.log;
@@ -168,6 +172,7 @@ int run_real_clock(const orbit::fw::CliOptions& opt, const orbit::fw::OrbitdConf
   if (!r.input_summary.empty()) {
     std::printf("%s\n", r.input_summary.c_str());
   }
+  std::fputs(sensors.summary().c_str(), stdout);
   if (r.final_state == orbit::fw::SupervisorState::fault) {
     std::fprintf(stderr, "orbitd: the run ended in FAULT:%s\n",
                  fault_causes_text(r.fault_causes).c_str());

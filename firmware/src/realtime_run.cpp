@@ -121,7 +121,7 @@ RealtimeRunResult run_realtime_sim(const OrbitdConfig& cfg, const control::Robot
   CommandMailbox mailbox;
   MailboxOperator operator_source(mailbox);
   LockstepRig rig(cfg, model, sc, &operator_source, SimClock::real_time,
-                  ExternalDrives{opt.arm, opt.base});
+                  ExternalDrives{opt.arm, opt.base, opt.wrist, opt.scanner});
   result.stats = std::make_unique<LoopStats>();
   RtLoopOptions loop_options;
   loop_options.period_ns = rig.period_ns();

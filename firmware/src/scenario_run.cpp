@@ -127,6 +127,7 @@ CycleOptions known_scene(const OrbitdConfig& cfg, const Scenario& sc, const sim:
   options.pivot_known = true;
   options.pivot_from_estimator = sc.pivot == ScenarioPivot::estimated;
   options.object_estimator = object_estimator_config_from(cfg);
+  options.scan_memory = scan_memory_config_from(cfg);
   for (int i = 0; i < scene.cylinder_count(); ++i) {
     const sim::Cylinder& c = scene.cylinder(i);
     options.known_obstacles[static_cast<std::size_t>(options.known_obstacle_count++)] = {

@@ -102,6 +102,18 @@ TEST(OrbitdCli, OperatorInputs) {
       << "scenario: the default";
 }
 
+TEST(OrbitdCli, RangeSensors) {
+  const CliParse r = parse({"--hal", "can", "--scenario", "s.yaml", "--scanner",
+                            "scip:/dev/ttyACM0", "--wrist=depthd:/run/orbit/depth.sock"});
+  ASSERT_EQ(r.error, "");
+  EXPECT_EQ(r.options.scanner, "/dev/ttyACM0");
+  EXPECT_EQ(r.options.wrist, "/run/orbit/depth.sock");
+  const CliParse sim = parse({"--timing-run", "1", "--scanner", "sim", "--wrist", "sim"});
+  ASSERT_EQ(sim.error, "");
+  EXPECT_EQ(sim.options.scanner, "") << "sim: the simulator's, the default";
+  EXPECT_EQ(sim.options.wrist, "");
+}
+
 TEST(OrbitdCli, CheckConfigMode) {
   const CliParse r = parse({"--check-config", "--config", "c.yaml"});
   ASSERT_EQ(r.error, "");
@@ -142,6 +154,15 @@ TEST(OrbitdCli, RefusalsNameTheProblem) {
        "--can-fds: expected ARM_FD or ARM_FD,BASE_FD (open fds >= 3), got '4,4'"},
       {{"--hal", "can", "--timing-run", "2", "--can-fds", "4,x"},
        "--can-fds: expected ARM_FD or ARM_FD,BASE_FD (open fds >= 3), got '4,x'"},
+      {{"--timing-run", "2", "--scanner", "/dev/ttyACM0"},
+       "--scanner: expected scip:DEVICE or sim, got '/dev/ttyACM0'"},
+      {{"--timing-run", "2", "--scanner", "scip:"}, "--scanner scip: needs a device path"},
+      {{"--timing-run", "2", "--wrist", "openni"},
+       "--wrist: expected depthd:SOCKET or sim, got 'openni'"},
+      {{"--timing-run", "2", "--wrist", "depthd:"}, "--wrist depthd: needs a socket path"},
+      {{"--scenario", "s.yaml", "--lockstep", "--wrist", "depthd:/tmp/d"},
+       "--scanner and --wrist apply to real-clock runs only (--scenario without --lockstep, "
+       "--timing-run)"},
       {{"--demo", "--frobnicate"}, "unknown option '--frobnicate' (see --help)"},
       {{"--demo", "extra"}, "unexpected argument 'extra' (see --help)"},
       {{"--demo", "--config"}, "--config needs a value"},

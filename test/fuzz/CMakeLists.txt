@@ -48,3 +48,15 @@ target_include_directories(scip_line_fuzz PRIVATE ${hal}/include)
 target_compile_options(scip_line_fuzz PRIVATE -g -O1 -Wall -Wextra -Werror
                        -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
 target_link_options(scip_line_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+
+# orbit-depthd's datagram decoder (hal/src/depth), which orbitd runs on its depth socket.
+find_path(EIGEN_INCLUDE Eigen/Core PATHS /usr/include/eigen3 REQUIRED)
+add_executable(depth_packet_fuzz
+  depth_packet_fuzz.cpp
+  ${hal}/src/depth/depth_packet.cpp
+)
+target_include_directories(depth_packet_fuzz PRIVATE ${hal}/include
+                           ${CMAKE_CURRENT_SOURCE_DIR}/../../control/include ${EIGEN_INCLUDE})
+target_compile_options(depth_packet_fuzz PRIVATE -g -O1 -Wall -Wextra -Werror
+                       -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
+target_link_options(depth_packet_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)

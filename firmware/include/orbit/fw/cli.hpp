@@ -27,6 +27,8 @@ struct CliOptions {
   std::string input;           // --input udp:... or joystick:...; empty: the scenario's profiles
   std::string key;             // --key FILE (udp)
   std::string mapping;         // --mapping FILE (joystick); empty: the default Xbox layout
+  std::string scanner;         // --scanner scip:DEVICE: the Hokuyo over SCIP 2.0; empty: simulated
+  std::string wrist;           // --wrist depthd:SOCKET: orbit-depthd's datagrams; empty: simulated
   bool real_clock() const noexcept { return timing_run > 0.0 || (!scenario.empty() && !lockstep); }
 };
 

@@ -131,6 +131,16 @@ struct ObjectConfig {
   double filter_gain = 0.0;  // (0, 1], low-pass gain of estimates near the pivot
 };
 
+// The base scanner's obstacle memory (fw::ObstacleMemoryConfig).
+struct ScanMemoryConfig {
+  int max_points = 0;           // obstacles offered to the QP, nearest first
+  double cluster_radius = 0.0;  // m, neighbouring points closer than this are one cluster
+  double max_radius = 0.0;      // m, largest circle one cluster is offered as
+  double memory_time = 0.0;     // s, kept this long after last seen (behind the base)
+  double clear_margin = 0.0;    // m, a ray this far beyond a remembered obstacle clears it
+  double max_distance = 0.0;    // m from the footprint: farther obstacles are not kept
+};
+
 struct OrbitdConfig {
   std::string source;  // the file this was loaded from
   RobotConfig robot;
@@ -142,6 +152,7 @@ struct OrbitdConfig {
   CanConfig can;
   OperatorConfig operator_input;
   ObjectConfig object;
+  ScanMemoryConfig scan_memory;
   SimConfigValues sim;
 };
 

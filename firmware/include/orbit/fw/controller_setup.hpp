@@ -5,6 +5,7 @@
 #include "orbit/control/object_estimator.hpp"
 #include "orbit/control/robot_model.hpp"
 #include "orbit/fw/config.hpp"
+#include "orbit/fw/obstacle_memory.hpp"
 #include "orbit/fw/supervisor.hpp"
 
 namespace orbit::fw {
@@ -18,5 +19,8 @@ SupervisorLimits supervisor_limits_from(const OrbitdConfig& cfg);
 // The wrist estimator's parameters; throws ConfigError if they do not pass validate() (the loader
 // has range-checked each key, so this catches only combinations).
 control::ObjectEstimatorConfig object_estimator_config_from(const OrbitdConfig& cfg);
+
+// The scan memory's parameters; throws ConfigError if they do not pass validate().
+ObstacleMemoryConfig scan_memory_config_from(const OrbitdConfig& cfg);
 
 }  // namespace orbit::fw

@@ -22,6 +22,8 @@
 #include "orbit/fw/timing_report.hpp"
 #include "orbit/hal/arm.hpp"
 #include "orbit/hal/base.hpp"
+#include "orbit/hal/object_point_sensor.hpp"
+#include "orbit/hal/range_sensor.hpp"
 
 namespace orbit::fw {
 
@@ -53,6 +55,9 @@ struct RealtimeRunOptions {
   // sensors, following the drives); both null: the simulated drives.
   hal::Arm* arm = nullptr;
   hal::Base* base = nullptr;
+  // --scanner scip:… / --wrist depthd:…: the real range sensors (null: the simulator's).
+  hal::RangeSensor* scanner = nullptr;
+  hal::ObjectPointSensor* wrist = nullptr;
   // --input udp:… / joystick:…: the operator's input thread (null: the scenario's profiles). With
   // it, duration_s = 0 means until SIGINT/SIGTERM.
   InputFactory make_input;
