@@ -29,13 +29,15 @@ int Exchange::find_module(canid_t send_id) const noexcept {
 }
 
 int Exchange::next_queued(int module) const noexcept {
+  int oldest = -1;
   for (int i = 0; i < kMaxSlots; ++i) {
     const Slot& s = slots_[static_cast<std::size_t>(i)];
-    if (s.module == module && s.result == SlotResult::queued) {
-      return i;  // slots are filled in submit order, so this is the oldest
+    if (s.module == module && s.result == SlotResult::queued &&
+        (oldest < 0 || s.order < slots_[static_cast<std::size_t>(oldest)].order)) {
+      oldest = i;
     }
   }
-  return -1;
+  return oldest;
 }
 
 void Exchange::collect() noexcept {
@@ -68,18 +70,20 @@ int Exchange::submit(int module, const Request& request, int owner) noexcept {
   if (module < 0 || module >= module_count_) {
     return -1;
   }
-  // Keep submit order = slot order: take the first empty slot after the last used one.
-  int last_used = -1;
-  for (int i = 0; i < kMaxSlots; ++i) {
-    if (slots_[static_cast<std::size_t>(i)].result != SlotResult::empty) {
-      last_used = i;
+  // Any empty slot: the submit order is kept in Slot::order. (Taking only slots after the last
+  // used one, as this once did, stranded the holes one owner's clear_finished() leaves below
+  // another owner's live slots: on a shared bus every third cycle ran out of slots.)
+  int index = -1;
+  for (int i = 0; i < kMaxSlots && index < 0; ++i) {
+    if (slots_[static_cast<std::size_t>(i)].result == SlotResult::empty) {
+      index = i;
     }
   }
-  const int index = last_used + 1;
-  if (index >= kMaxSlots) {
+  if (index < 0) {
     return -1;
   }
   Slot& s = slots_[static_cast<std::size_t>(index)];
+  s.order = ++submitted_;
   s.module = module;
   s.owner = owner;
   s.request = request;

@@ -173,6 +173,33 @@ TEST(TmclExchange, OwnersClearOnlyTheirOwnSlots) {
   EXPECT_EQ(x.slot(b).result, SlotResult::ok) << "owner 2's result survives owner 1's clear";
 }
 
+// Two owners on one bus (the arm's and the base's drive groups on a shared bus), each clearing its
+// own finished slots once per cycle while the other's stay live: the holes are reused, so the
+// table never runs out, and each module's requests still go out in submit order (the replies
+// carry the GAP parameter, i.e. the submit index, back).
+TEST(TmclExchange, HolesLeftByOneOwnerAreReusedInSubmitOrder) {
+  FramePipe pipe;
+  CanTransport transport(pipe.fds[0], false);
+  Exchange x(transport, kModules, 2);
+  FakeDriveBus bus(pipe.fds[1], echo);
+  for (int cycle = 0; cycle < 50; ++cycle) {
+    for (int owner = 1; owner <= 2; ++owner) {
+      x.clear_finished(owner);
+      int slots[10];
+      for (int k = 0; k < 10; ++k) {
+        slots[k] = x.submit(owner - 1, gap(static_cast<std::uint8_t>(k)), owner);
+        ASSERT_GE(slots[k], 0) << "cycle " << cycle << " owner " << owner << " request " << k;
+      }
+      x.pump_until(monotonic_now_ns() + 500 * kMs);
+      for (int k = 0; k < 10; ++k) {
+        ASSERT_EQ(x.slot(slots[k]).result, SlotResult::ok);
+        ASSERT_EQ(x.slot(slots[k]).reply.value, 1000 * (5 + owner - 1) + k) << "order";
+      }
+    }
+  }
+  EXPECT_EQ(x.counters().replies_ok, 1000u);
+}
+
 TEST(TmclExchange, SubmitRefusesBadModulesAndAFullTable) {
   FramePipe pipe;
   CanTransport transport(pipe.fds[0], false);

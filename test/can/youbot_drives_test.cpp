@@ -68,14 +68,16 @@ struct CycleResults {
   hal::BaseFeedback base{};
 };
 
-// n control cycles of 4 ms on the real clock: read both devices, then the setpoints.
+// n control cycles of `period` (4 ms unless the test's drives run slower) on the real clock: read
+// both devices, then the setpoints.
 CycleResults run_cycles(CanDrives& d, int n, const std::array<double, 5>& qd = {},
                         const control::BaseTwist& twist = control::BaseTwist::Zero(),
-                        const std::function<void(const CycleResults&)>& each = {}) {
+                        const std::function<void(const CycleResults&)>& each = {},
+                        std::chrono::microseconds period = std::chrono::milliseconds(4)) {
   CycleResults r;
   auto next = std::chrono::steady_clock::now();
   for (int k = 0; k < n; ++k) {
-    next += std::chrono::milliseconds(4);
+    next += period;
     std::this_thread::sleep_until(next);
     r.arm_read = d.arm().read(r.arm);
     r.base_read = d.base().read(r.base);
@@ -389,7 +391,17 @@ TEST(YoubotCanDrives, ThePeriodMustFitTheBuses) {
   EXPECT_EQ(d->bus_count(), 1);
   ASSERT_EQ(d->arm().enable(true), IoResult::ok);
   ASSERT_EQ(d->base().enable(true), IoResult::ok);
-  const CycleResults r = run_cycles(*d, 20, {0.1, 0, 0, 0, 0}, control::BaseTwist(0.1, 0, 0));
+  // At the period the budget was checked for (8 ms, 40 frames on the one bus), every cycle's
+  // reads are fresh: the arm's and the base's requests share the exchange's slots (this once ran
+  // out of slots every third cycle, both reads stale, with nothing counted as lost).
+  int ok_cycles = 0;
+  const CycleResults r = run_cycles(
+      *d, 20, {0.1, 0, 0, 0, 0}, control::BaseTwist(0.1, 0, 0),
+      [&](const CycleResults& c) {
+        ok_cycles += c.arm_read == IoResult::ok && c.base_read == IoResult::ok ? 1 : 0;
+      },
+      std::chrono::milliseconds(8));
+  EXPECT_EQ(ok_cycles, 20);
   EXPECT_EQ(r.arm_read, IoResult::ok);
   EXPECT_EQ(r.base_read, IoResult::ok);
   EXPECT_EQ(d->exchange_counters(0).rejected(), 0u);

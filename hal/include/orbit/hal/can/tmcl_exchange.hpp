@@ -74,6 +74,7 @@ class Exchange {
     Request request{};
     SlotResult result = SlotResult::empty;
     Reply reply{};
+    std::uint64_t order = 0;  // submit order: a module's requests go out oldest first
   };
 
   // modules: the bus's modules (at most kMaxModules; extras are ignored - checked at init by the
@@ -118,6 +119,7 @@ class Exchange {
   std::array<ModuleIds, kMaxModules> modules_{};
   int module_count_ = 0;
   std::array<Slot, kMaxSlots> slots_{};
+  std::uint64_t submitted_ = 0;
   std::array<int, kMaxModules> outstanding_{};  // slot index per module, -1 = none
   std::array<bool, kMaxModules> resync_{};
   ExchangeCounters counters_{};
