@@ -11,6 +11,7 @@
 #include "orbit/fw/cycle.hpp"
 #include "orbit/fw/mirrored_drives.hpp"
 #include "orbit/fw/run_log.hpp"
+#include "orbit/fw/sensor_clock.hpp"
 #include "orbit/fw/sim_setup.hpp"
 #include "orbit/sim/lockstep_clock.hpp"
 #include "orbit/sim/real_time_clock.hpp"
@@ -29,25 +30,6 @@ double seconds_since(std::int64_t t0_ns, std::int64_t now_ns) noexcept {
 }  // namespace
 
 namespace {
-
-sim::Scene scene_from(const Scenario& s) {
-  sim::Scene scene;
-  auto check = [&](sim::SceneResult r, const char* what) {
-    if (r != sim::SceneResult::ok) {
-      throw ConfigError(
-          s.source + ": scene: " + what +
-          (r == sim::SceneResult::full ? " exceeds the simulator's capacity" : " is invalid"));
-    }
-  };
-  check(scene.set_cube({s.cube_center, s.cube_edge, s.cube_yaw}), "cube");
-  for (const ScenarioPoint& p : s.points) {
-    check(scene.add_point_obstacle({p.x, p.y}), "point obstacle");
-  }
-  for (const ScenarioCylinder& c : s.cylinders) {
-    check(scene.add_cylinder({c.x, c.y, c.radius, c.height}), "cylinder");
-  }
-  return scene;
-}
 
 // The true smallest distance from the base footprint to the scene (cylinders, point poles and
 // the cube's footprint): what the safety acceptance is judged on, independent of the sensors.
@@ -159,6 +141,25 @@ sim::SimConfig scenario_sim_config(const OrbitdConfig& cfg, const Scenario& sc) 
 
 }  // namespace
 
+sim::Scene scene_from(const Scenario& s) {
+  sim::Scene scene;
+  auto check = [&](sim::SceneResult r, const char* what) {
+    if (r != sim::SceneResult::ok) {
+      throw ConfigError(
+          s.source + ": scene: " + what +
+          (r == sim::SceneResult::full ? " exceeds the simulator's capacity" : " is invalid"));
+    }
+  };
+  check(scene.set_cube({s.cube_center, s.cube_edge, s.cube_yaw}), "cube");
+  for (const ScenarioPoint& p : s.points) {
+    check(scene.add_point_obstacle({p.x, p.y}), "point obstacle");
+  }
+  for (const ScenarioCylinder& c : s.cylinders) {
+    check(scene.add_cylinder({c.x, c.y, c.radius, c.height}), "cylinder");
+  }
+  return scene;
+}
+
 LockstepRig::LockstepRig(const OrbitdConfig& cfg, const control::RobotModel& model,
                          const Scenario& sc, OperatorSource* operator_source, SimClock clock,
                          ExternalDrives drives)
@@ -185,8 +186,14 @@ LockstepRig::LockstepRig(const OrbitdConfig& cfg, const control::RobotModel& mod
     arm = mirrored_arm_.get();
     base = mirrored_base_.get();
   }
-  hal::ObjectPointSensor& wrist = drives.wrist != nullptr ? *drives.wrist : wrist_object_;
-  hal::RangeSensor& scanner = drives.scanner != nullptr ? *drives.scanner : scanner_;
+  if (drives.wrist != nullptr) {
+    external_wrist_ = std::make_unique<ObjectPointSensorOnCycleClock>(*drives.wrist, *clock_);
+  }
+  if (drives.scanner != nullptr) {
+    external_scanner_ = std::make_unique<RangeSensorOnCycleClock>(*drives.scanner, *clock_);
+  }
+  hal::ObjectPointSensor& wrist = external_wrist_ ? *external_wrist_ : wrist_object_;
+  hal::RangeSensor& scanner = external_scanner_ ? *external_scanner_ : scanner_;
   cycle_ = std::make_unique<Cycle>(model_, params_,
                                    CycleDevices{*arm, *base, wrist, scanner, *clock_, op},
                                    known_scene(cfg, sc, simulator_.scene()));

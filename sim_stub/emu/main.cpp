@@ -1,7 +1,8 @@
 // orbit-drive-emu: the youBot's TMCL drive modules on CAN interfaces or inherited fds, for HAL
 // tests (tmcl_emulator.hpp: behaviour, tmcl_emulator_cli.hpp: options). Exit: 0 after --duration,
-// SIGINT/SIGTERM or when every peer hung up; 1 on a runtime error (socket, poll); 2 on a usage
-// error.
+// SIGINT/SIGTERM or when every peer hung up; 1 on a runtime error (socket, poll, pty); 2 on a usage
+// error (including a bad --config / --scenario). With --scip-link / --depth-socket the emulated
+// robot's laser and wrist depth run in the same loop (emulated_sensors.hpp).
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/signalfd.h>
@@ -9,8 +10,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
+#include <memory>
 #include <vector>
+
+#include "emulated_sensors.hpp"
 
 #include "orbit/hal/can/can_transport.hpp"
 #include "orbit/hal/can/youbot_bus_layout.hpp"
@@ -23,6 +28,16 @@ namespace {
 using namespace orbit;
 
 constexpr const char* kProgram = "orbit-drive-emu";
+
+#ifndef ORBIT_DEFAULT_CONFIG
+#error "ORBIT_DEFAULT_CONFIG must be defined by the build (orbitd's default configuration)"
+#endif
+
+// As orbitd: $ORBITD_CONFIG, else the build's default.
+std::string default_config() {
+  const char* env = std::getenv("ORBITD_CONFIG");
+  return env != nullptr && *env != '\0' ? env : ORBIT_DEFAULT_CONFIG;
+}
 
 int usage_error(const std::string& what) {
   std::fprintf(stderr, "%s: %s (see %s --help)\n", kProgram, what.c_str(), kProgram);
@@ -132,6 +147,24 @@ int main(int argc, char** argv) {
   }
   sim::TmclEmulator& emu = *emu_ptr;
   sim::EmulatorServer server(emu, fds);
+  std::unique_ptr<emu::EmulatedSensors> sensors;
+  if (o.sensors.any()) {
+    try {
+      sensors = std::make_unique<emu::EmulatedSensors>(emu, o.sensors, default_config(), start);
+    } catch (const std::exception& e) {
+      return usage_error(e.what());
+    }
+    std::string error;
+    if (!sensors->start(&error)) {
+      std::fprintf(stderr, "%s: %s\n", kProgram, error.c_str());
+      return 1;
+    }
+    if (!sensors->add_to(server)) {
+      std::fprintf(stderr, "%s: too many loop participants\n", kProgram);
+      return 1;
+    }
+    std::printf("%s: sensors: %s\n", kProgram, sensors->describe().c_str());
+  }
   const std::int64_t end =
       o.duration_s > 0.0 ? start + std::llround(o.duration_s * 1e9) : sim::TmclEmulator::kNever;
 
@@ -143,6 +176,9 @@ int main(int argc, char** argv) {
   }
   if (o.stats) {
     print_stats(emu, server);
+    if (sensors) {
+      sensors->print_stats(stdout);
+    }
   }
   for (const int fd : opened) {
     close(fd);

@@ -274,18 +274,7 @@ int main(int argc, char** argv) {
     ++next;
   }
   const sim::ScipEmulatorCounters& c = emu.counters();
-  std::printf(
-      "%s: commands %llu unknown %llu scans %llu bytes/scan %llu checksum_faults %llu "
-      "truncations %llu stalled %llu dropped_replies %llu unplugs %llu replugs %llu\n",
-      kProgram, static_cast<unsigned long long>(c.commands),
-      static_cast<unsigned long long>(c.unknown_commands),
-      static_cast<unsigned long long>(c.scans_sent),
-      static_cast<unsigned long long>(c.last_scan_bytes),
-      static_cast<unsigned long long>(c.checksum_faults),
-      static_cast<unsigned long long>(c.truncations),
-      static_cast<unsigned long long>(c.stalled_scans),
-      static_cast<unsigned long long>(c.dropped_replies),
-      static_cast<unsigned long long>(server.counters().unplugs),
-      static_cast<unsigned long long>(server.counters().replugs));
+  std::printf("%s: %s\n", kProgram,
+              sim::counters_line(c, server.counters().unplugs, server.counters().replugs).c_str());
   return rc;
 }

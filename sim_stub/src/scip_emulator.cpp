@@ -382,4 +382,14 @@ void ScipEmulator::on_time(std::int64_t now_ns) {
   }
 }
 
+std::string counters_line(const ScipEmulatorCounters& c, std::uint64_t unplugs,
+                          std::uint64_t replugs) {
+  auto n = [](std::uint64_t v) { return std::to_string(v); };
+  return "commands " + n(c.commands) + " unknown " + n(c.unknown_commands) + " scans " +
+         n(c.scans_sent) + " bytes/scan " + n(c.last_scan_bytes) + " checksum_faults " +
+         n(c.checksum_faults) + " truncations " + n(c.truncations) + " stalled " +
+         n(c.stalled_scans) + " dropped_replies " + n(c.dropped_replies) + " unplugs " +
+         n(unplugs) + " replugs " + n(replugs);
+}
+
 }  // namespace orbit::sim

@@ -179,6 +179,31 @@ EmulatorCliResult parse(const std::vector<std::string>& args) {
     flag = true;
   };
   std::array<bool, 6> port_given{};  // arm, base, bus, arm-fd, base-fd, bus-fd
+  EmulatedSensorOptions& so = o.sensors;
+  std::array<bool, 12> sensor_given{};
+  auto path_value = [&](const std::string& opt, const std::string& v, std::size_t slot) {
+    set_once(sensor_given[slot], opt);
+    if (v.empty()) {
+      fail(opt, ": empty path");
+    }
+    return v;
+  };
+  auto count_value = [&](const std::string& opt, const std::string& v, std::size_t slot) {
+    set_once(sensor_given[slot], opt);
+    const auto n = to_uint(v);
+    if (!n || *n == 0 || *n > 1'000'000) {
+      fail(opt, ": '", v, "' is not a count in [1, 1000000]");
+    }
+    return static_cast<unsigned>(*n);
+  };
+  auto start_value = [&](const std::string& opt, const std::string& v, std::size_t slot) {
+    set_once(sensor_given[slot], opt);
+    const auto t = to_double(v);
+    if (!t || *t < 0.0 || *t > kMaxSeconds) {
+      fail(opt, ": '", v, "' is not seconds in [0, 1e6]");
+    }
+    return *t;
+  };
 
   for (std::size_t i = 1; i < args.size(); ++i) {
     std::string opt = args[i];
@@ -305,6 +330,30 @@ EmulatorCliResult parse(const std::vector<std::string>& args) {
         fail(opt, ": '", f.bus_name, "' is not arm, base or bus");
       }
       faults.push_back(f);
+    } else if (opt == "--scenario") {
+      so.scenario_path = path_value(opt, value(), 0);
+    } else if (opt == "--config") {
+      so.config_path = path_value(opt, value(), 1);
+    } else if (opt == "--scip-link") {
+      so.scip_link = path_value(opt, value(), 2);
+    } else if (opt == "--depth-socket") {
+      so.depth_socket = path_value(opt, value(), 3);
+    } else if (opt == "--scip-checksum-every") {
+      so.scip_checksum_every = count_value(opt, value(), 4);
+    } else if (opt == "--scip-truncate-every") {
+      so.scip_truncate_every = count_value(opt, value(), 5);
+    } else if (opt == "--scip-stall-at") {
+      so.scip_stall_at = start_value(opt, value(), 6);
+    } else if (opt == "--scip-stall-for") {
+      set_once(sensor_given[7], opt);
+      so.scip_stall_for = positive_seconds(opt, value());
+    } else if (opt == "--scip-unplug-at") {
+      so.scip_unplug_at = start_value(opt, value(), 8);
+    } else if (opt == "--scip-replug-after") {
+      set_once(sensor_given[9], opt);
+      so.scip_replug_after = positive_seconds(opt, value());
+    } else if (opt == "--depth-stop-at") {
+      so.depth_stop_at = start_value(opt, value(), 10);
     } else if (opt.rfind('-', 0) == 0) {
       fail("unknown option ", opt);
     } else {
@@ -314,6 +363,29 @@ EmulatorCliResult parse(const std::vector<std::string>& args) {
   if (o.help) {
     result.ok = true;
     return result;
+  }
+
+  // Emulated sensors.
+  if (so.any() && so.scenario_path.empty()) {
+    fail(so.scip_link.empty() ? "--depth-socket" : "--scip-link",
+         " needs --scenario (the scene and the base's start pose)");
+  }
+  const bool scip_fault = sensor_given[4] || sensor_given[5] || sensor_given[6] ||
+                          sensor_given[7] || sensor_given[8] || sensor_given[9];
+  if (scip_fault && so.scip_link.empty()) {
+    fail("the --scip-* fault options need --scip-link");
+  }
+  if (sensor_given[6] != sensor_given[7]) {
+    fail("--scip-stall-at and --scip-stall-for go together");
+  }
+  if (sensor_given[9] && !sensor_given[8]) {
+    fail("--scip-replug-after needs --scip-unplug-at");
+  }
+  if (sensor_given[10] && so.depth_socket.empty()) {
+    fail("--depth-stop-at needs --depth-socket");
+  }
+  if (!so.scip_link.empty() && so.scip_link == so.depth_socket) {
+    fail("--scip-link and --depth-socket are the same path");
   }
 
   // Buses.
@@ -430,10 +502,22 @@ Buses (at least one):
 Robot:
   --q q1,q2,q3,q4,q5   initial joint angles, rad, URDF convention (default: paper case 1 pose)
   --uncalibrated       encoders start with a per-joint zero offset, calibrated flag 0
+Emulated sensors (seen from the emulated robot's pose: arm q from the joint motors, base pose
+integrated from the wheel motors, starting at the scenario's base pose):
+  --scenario FILE      scene and initial base pose (needed by the two options below)
+  --config FILE        robot model (URDF) and sensor ranges (default: $ORBITD_CONFIG, else
+                       orbitd's default configuration)
+  --scip-link PATH     base laser: URG-04LX, SCIP 2.0 on a pty, symlink PATH, 100 ms scans
+  --depth-socket PATH  wrist depth: 640x480 frames rendered at 30 Hz through orbit-depthd's
+                       pipeline, one DepthPacket datagram per frame to PATH
+  --scip-checksum-every N, --scip-truncate-every N   every N-th line / scan damaged
+  --scip-stall-at S --scip-stall-for T    no scans for T s from S s after start
+  --scip-unplug-at S [--scip-replug-after T]   pty gone at S s (back after T s)
+  --depth-stop-at S    no depth packets from S s after start (the wrist goes stale)
 Run:
   --duration S         exit after S seconds (default: until SIGINT/SIGTERM)
   --seed K             seed of the garbage draws (default 1)
-  --stats              print per-module counters at exit
+  --stats              print per-module and sensor counters at exit
   -h, --help           this text
 Faults (repeatable; @T = from T seconds after start, default 0):
   --no-reply N[@T]         module N stops answering

@@ -30,6 +30,14 @@ EmulatorServer::EmulatorServer(TmclEmulator& emulator,
   }
 }
 
+bool EmulatorServer::add_participant(EmulatorParticipant* p) noexcept {
+  if (p == nullptr || participant_count_ >= kMaxParticipants) {
+    return false;
+  }
+  participants_[participant_count_++] = p;
+  return true;
+}
+
 void EmulatorServer::flush(std::int64_t now_ns) noexcept {
   EmittedFrame f;
   // Bounded: each pass removes one queued frame.
@@ -78,31 +86,50 @@ bool EmulatorServer::read_port(int p) noexcept {
 }
 
 int EmulatorServer::run(int stop_fd, std::int64_t end_ns) noexcept {
+  constexpr int kSlots = kEmulatorPortCount + 1 + kMaxParticipants;
   for (;;) {
     ++counters_.wakeups;
-    const std::int64_t now = monotonic_now_ns();
+    std::int64_t now = monotonic_now_ns();
     emu_.advance_to(now);
     flush(now);
     if (now >= end_ns) {
       return 0;
     }
-    std::array<pollfd, kEmulatorPortCount + 1> pfds{};
-    std::array<int, kEmulatorPortCount + 1> port_of{};
+    // Timed participant work first, with the motors at the present.
+    for (int i = 0; i < participant_count_; ++i) {
+      if (participants_[i]->next_event_ns() <= now) {
+        participants_[i]->on_time(now);
+      }
+    }
+    std::array<pollfd, kSlots> pfds{};
+    std::array<int, kSlots> port_of{};  // >= 0 port, -1 stop fd, -2 - i participant i
     nfds_t n = 0;
+    nfds_t ports = 0;
     for (int p = 0; p < kEmulatorPortCount; ++p) {
       if (fds_[p] >= 0) {
         pfds[n] = {fds_[p], POLLIN, 0};
         port_of[n++] = p;
+        ++ports;
       }
     }
-    if (n == 0) {
+    if (ports == 0) {
       return 0;  // every peer hung up
     }
     if (stop_fd >= 0) {
       pfds[n] = {stop_fd, POLLIN, 0};
       port_of[n++] = -1;
     }
-    const std::int64_t next = std::min(emu_.next_event_ns(), end_ns);
+    std::int64_t next = std::min(emu_.next_event_ns(), end_ns);
+    for (int i = 0; i < participant_count_; ++i) {
+      next = std::min(next, participants_[i]->next_event_ns());
+      const int fd = participants_[i]->fd();
+      if (fd >= 0) {
+        const short events =
+            static_cast<short>(POLLIN | (participants_[i]->wants_write() ? POLLOUT : 0));
+        pfds[n] = {fd, events, 0};
+        port_of[n++] = -2 - i;
+      }
+    }
     timespec timeout{};
     const timespec* tp = nullptr;
     if (next != TmclEmulator::kNever) {
@@ -119,10 +146,29 @@ int EmulatorServer::run(int stop_fd, std::int64_t end_ns) noexcept {
       error_ = "poll failed";
       return 1;
     }
+    bool advanced = false;
     for (nfds_t i = 0; i < n; ++i) {
-      if (port_of[i] < 0) {
+      if (port_of[i] == -1) {
         if ((pfds[i].revents & POLLIN) != 0) {
           return 0;
+        }
+        continue;
+      }
+      if (port_of[i] <= -2) {
+        if (pfds[i].revents == 0) {
+          continue;
+        }
+        if (!advanced) {
+          now = monotonic_now_ns();
+          emu_.advance_to(now);
+          advanced = true;
+        }
+        EmulatorParticipant* part = participants_[-2 - port_of[i]];
+        if ((pfds[i].revents & (POLLIN | POLLHUP | POLLERR | POLLNVAL)) != 0) {
+          part->on_readable(now);
+        }
+        if ((pfds[i].revents & POLLOUT) != 0) {
+          part->on_writable(now);
         }
         continue;
       }

@@ -1,6 +1,9 @@
 // orbit-depthd's per-frame work: frame -> rays -> estimate -> packet.
 #include "orbit/fw/depthd/depth_pipeline.hpp"
 
+#include <time.h>
+#include <unistd.h>
+
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -34,6 +37,18 @@ const hal::DepthPacket& DepthPipeline::process(const DepthFrameView& frame, bool
       estimator_, std::span<const control::DepthRay>(rays_.data(), static_cast<std::size_t>(n)),
       ws_);
   return packet_;
+}
+
+std::uint32_t new_depth_session() noexcept {
+  timespec ts{};
+  ::clock_gettime(CLOCK_REALTIME, &ts);
+  std::uint64_t x = static_cast<std::uint64_t>(ts.tv_sec) * 1'000'000'000u +
+                    static_cast<std::uint64_t>(ts.tv_nsec) +
+                    (static_cast<std::uint64_t>(::getpid()) << 40);
+  x ^= x >> 33;  // a 64-bit finaliser (murmur3's): nearby inputs give unrelated sessions
+  x *= 0xFF51AFD7ED558CCDull;
+  x ^= x >> 33;
+  return static_cast<std::uint32_t>(x);
 }
 
 }  // namespace orbit::fw

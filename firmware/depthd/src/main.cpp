@@ -109,19 +109,6 @@ std::int64_t monotonic_ns() {
   return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 
-// A new session number per start, so orbitd accepts a restarted depthd's sequence 0.
-std::uint32_t new_session() {
-  timespec ts{};
-  ::clock_gettime(CLOCK_REALTIME, &ts);
-  std::uint64_t x = static_cast<std::uint64_t>(ts.tv_sec) * 1'000'000'000u +
-                    static_cast<std::uint64_t>(ts.tv_nsec) +
-                    (static_cast<std::uint64_t>(::getpid()) << 40);
-  x ^= x >> 33;
-  x *= 0xFF51AFD7ED558CCDull;
-  x ^= x >> 33;
-  return static_cast<std::uint32_t>(x);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -145,7 +132,7 @@ int main(int argc, char** argv) {
   try {
     sender = std::make_unique<orbit::hal::DepthSocketSender>(opt.socket);
     camera = std::make_unique<orbit::fw::OpenNiSource>(opt.camera);
-    opt.pipeline.session = new_session();
+    opt.pipeline.session = orbit::fw::new_depth_session();
     pipeline = std::make_unique<orbit::fw::DepthPipeline>(opt.pipeline, camera->intrinsics(),
                                                           camera->width(), camera->height());
   } catch (const std::exception& e) {

@@ -42,6 +42,10 @@ struct ExternalDrives {
   hal::RangeSensor* scanner = nullptr;
 };
 
+// The scenario's scene for the simulator (and for the emulated robot's sensors, which must see
+// the same). Throws ConfigError when it exceeds the simulator's capacity or is invalid.
+sim::Scene scene_from(const Scenario& scenario);
+
 enum class SimClock {
   lockstep,   // simulated time, as fast as the machine can (tests, the main job)
   real_time,  // the world stepped in real time on CLOCK_MONOTONIC (timing runs)
@@ -96,6 +100,9 @@ class LockstepRig {
   std::unique_ptr<hal::Clock> clock_;
   std::unique_ptr<hal::Arm> mirrored_arm_;    // --hal can only
   std::unique_ptr<hal::Base> mirrored_base_;  // --hal can only
+  // Real range sensors, their CLOCK_MONOTONIC stamps put on the cycle's clock (sensor_clock.hpp).
+  std::unique_ptr<hal::ObjectPointSensor> external_wrist_;
+  std::unique_ptr<hal::RangeSensor> external_scanner_;
   ScenarioOperator operator_;
   std::unique_ptr<Cycle> cycle_;  // built last, from everything above
   std::int64_t period_ns_ = 0;

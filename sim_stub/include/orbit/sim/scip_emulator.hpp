@@ -81,6 +81,10 @@ struct ScipEmulatorCounters {
   std::uint64_t last_scan_bytes = 0;  // size of the last scan block
 };
 
+// The counters in one line (the emulator programs' --stats), with the pty's unplug/replug counts.
+std::string counters_line(const ScipEmulatorCounters& c, std::uint64_t unplugs,
+                          std::uint64_t replugs);
+
 // When each scan's last byte left the emulator (for latency measurements).
 struct ScanWriteRecord {
   std::uint32_t timestamp_ms = 0;  // the scan's time stamp as sent

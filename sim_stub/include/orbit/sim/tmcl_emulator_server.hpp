@@ -6,6 +6,10 @@
 // before the next read; the loop never sleeps while frames are pending. Delayed replies and timed
 // faults wake the loop at their due time: the poll timeout is the time to the emulator's next
 // event (ns resolution, ppoll). Every wake-up advances all motors to the present.
+//
+// Participants (EmulatorParticipant) run in the same loop, on the same thread: emulated sensors
+// that read the motors' state, so they never race with the TMCL handling. Each wake-up advances
+// the motors to the present before any participant is called.
 #pragma once
 
 #include <array>
@@ -16,6 +20,25 @@
 namespace orbit::sim {
 
 std::int64_t monotonic_now_ns() noexcept;
+
+// Something else served by the emulator's poll loop. All calls come from run()'s thread.
+class EmulatorParticipant {
+ public:
+  static constexpr std::int64_t kNever = INT64_MAX;
+  virtual ~EmulatorParticipant() = default;
+  // The fd to poll (-1: none at the moment, e.g. an unplugged device); asked every wake-up.
+  virtual int fd() const noexcept { return -1; }
+  // Poll fd() for POLLOUT too.
+  virtual bool wants_write() const noexcept { return false; }
+  // fd() is readable (or reported a hangup or an error).
+  virtual void on_readable(std::int64_t /*now_ns*/) {}
+  // fd() is writable.
+  virtual void on_writable(std::int64_t /*now_ns*/) {}
+  // When on_time next has something to do (kNever: nothing).
+  virtual std::int64_t next_event_ns() const noexcept { return kNever; }
+  // Called on every wake-up at or after next_event_ns().
+  virtual void on_time(std::int64_t /*now_ns*/) {}
+};
 
 struct EmulatorServerCounters {
   std::uint64_t rx_frames = 0;
@@ -28,9 +51,13 @@ struct EmulatorServerCounters {
 class EmulatorServer {
  public:
   static constexpr int kMaxFramesPerWakeup = 64;  // per port, so one port cannot starve the other
+  static constexpr int kMaxParticipants = 8;
 
   // fds[p]: the fd of port p or -1. The fds are set non-blocking; they stay the caller's.
   EmulatorServer(TmclEmulator& emulator, std::array<int, kEmulatorPortCount> fds) noexcept;
+
+  // Adds p to the loop (it must outlive run()). False when kMaxParticipants are already there.
+  bool add_participant(EmulatorParticipant* p) noexcept;
 
   // Serves until stop_fd (-1: none) becomes readable, the monotonic time reaches end_ns
   // (TmclEmulator::kNever: no end), or every port's peer has hung up. Returns 0, or 1 when poll
@@ -47,6 +74,8 @@ class EmulatorServer {
 
   TmclEmulator& emu_;
   std::array<int, kEmulatorPortCount> fds_;
+  std::array<EmulatorParticipant*, kMaxParticipants> participants_{};
+  int participant_count_ = 0;
   EmulatorServerCounters counters_{};
   const char* error_ = "";
 };

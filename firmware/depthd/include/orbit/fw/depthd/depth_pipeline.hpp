@@ -42,4 +42,8 @@ class DepthPipeline {
   std::uint32_t next_sequence_ = 0;
 };
 
+// A new session number per start (clock and pid mixed), so that orbitd accepts a restarted
+// sender's sequence 0 (orbit-depthd, and the emulator standing in for it).
+std::uint32_t new_depth_session() noexcept;
+
 }  // namespace orbit::fw
