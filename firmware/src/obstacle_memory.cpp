@@ -16,7 +16,8 @@ bool usable_ray(const hal::RangeReading& scan, const hal::RangeRay& ray) noexcep
          std::isfinite(ray.elevation) && ray.range >= scan.min_range && ray.range <= scan.max_range;
 }
 
-// The ray's end point in base_link (the geometry of scan_to_obstacles).
+// The ray's end point in base_link: through the laser's mount, azimuth about z then elevation
+// (hal::RangeRay).
 Eigen::Vector2d ray_point_in_base(const hal::RangeRay& ray,
                                   const Eigen::Isometry3d& base_to_laser) noexcept {
   const double ce = std::cos(ray.elevation);

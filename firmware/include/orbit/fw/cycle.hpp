@@ -86,9 +86,9 @@ struct CycleOptions {
   bool pivot_known = false;
   control::ObjectEstimatorConfig object_estimator;  // must have passed validate()
   double configuration_tolerance = 0.05;            // rad beyond a joint limit before q is refused
-  // A static map of known obstacles, offered to the controller every cycle ahead of the scanner's
-  // points. The scanner sees 240 degrees at the front only: an obstacle the base has turned its
-  // back on would otherwise drop out of the QP (the range sensing issue adds a scan memory).
+  // A static map of known obstacles (a scenario's scene, which the simulator knows), offered to
+  // the controller every cycle ahead of the scanner's. Empty on the robot: there the scan memory
+  // below remembers what the scanner saw.
   std::array<control::CircleObstacle, kMaxKnownObstacles> known_obstacles{};
   int known_obstacle_count = 0;
   // The scanner's obstacles: clustered, remembered in the world while out of view (the scanner
