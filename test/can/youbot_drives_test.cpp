@@ -181,10 +181,28 @@ TEST(YoubotCanDrives, BaseTwistDrivesTheWheelsAndOdometryFollowsThem) {
   ASSERT_EQ(d2->base().enable(true), IoResult::ok);
   const CycleResults before = run_cycles(*d2, 2);
   const control::BaseTwist twist(0.1, 0.05, 0.2);
-  const CycleResults moving = run_cycles(*d2, 250, {}, twist);  // 1 s
-  EXPECT_NEAR(moving.base.vx, 0.1, 0.01);
-  EXPECT_NEAR(moving.base.vy, 0.05, 0.01);
-  EXPECT_NEAR(moving.base.wz, 0.2, 0.02);
+  // The twist over the last 0.2 s of the move, from the odometry poses and stamps: one cycle's
+  // finite difference carries the read's timing jitter (12 % at 0.5 ms of a 4 ms cycle, seen
+  // under ASan on a loaded machine), the mean over 50 cycles a fiftieth of it.
+  hal::BaseFeedback at_200{};
+  int k = 0;
+  const CycleResults moving = run_cycles(*d2, 250, {}, twist, [&](const CycleResults& c) {
+    if (++k == 200) {
+      at_200 = c.base;
+    }
+  });  // 1 s
+  const double dt = 1e-9 * static_cast<double>(moving.base.stamp_ns - at_200.stamp_ns);
+  ASSERT_GT(dt, 0.1);
+  const double heading = 0.5 * (at_200.theta + moving.base.theta);
+  const Eigen::Vector2d v_body =
+      Eigen::Rotation2Dd(-heading) *
+      Eigen::Vector2d(moving.base.x - at_200.x, moving.base.y - at_200.y) / dt;
+  EXPECT_NEAR(v_body.x(), 0.1, 0.01);
+  EXPECT_NEAR(v_body.y(), 0.05, 0.01);
+  EXPECT_NEAR((moving.base.theta - at_200.theta) / dt, 0.2, 0.02);
+  // And the driver's own one-cycle twist is the same motion, within its jitter.
+  EXPECT_NEAR(moving.base.vx, 0.1, 0.03);
+  EXPECT_NEAR(moving.base.wz, 0.2, 0.06);
   // The fastest wheel (RF) turns at 1180 motor rpm: 0.59 s of ramp to 0 at 2000 rpm/s.
   const CycleResults after = run_cycles(*d2, 250);
   robot2.stop();
