@@ -17,25 +17,6 @@ std::int64_t wall_ns() noexcept {
       .count();
 }
 
-// A reading the estimator may use: a sane layout and no ray that claims a measurement it does not
-// have (a driver passing NaN through). Rays without a return or out of range are normal and
-// simply carry no obstacle; a NaN poisons the whole reading, since its neighbours cannot be
-// trusted either.
-bool usable(const hal::RangeReading& r) noexcept {
-  if (r.count < 0 || r.count > hal::kMaxRangeRays || !std::isfinite(r.min_range) ||
-      !std::isfinite(r.max_range)) {
-    return false;
-  }
-  for (int i = 0; i < r.count; ++i) {
-    const hal::RangeRay& ray = r.rays[static_cast<std::size_t>(i)];
-    if (ray.valid &&
-        !(std::isfinite(ray.range) && std::isfinite(ray.azimuth) && std::isfinite(ray.elevation))) {
-      return false;
-    }
-  }
-  return true;
-}
-
 bool fresh_feedback(hal::IoResult r, bool fresh) noexcept {
   // A drive that reports a fault still reports where it is.
   return (r == hal::IoResult::ok || r == hal::IoResult::fault) && fresh;
@@ -98,7 +79,7 @@ void Cycle::sample() noexcept {
   base_fresh_ = fresh_feedback(base, base_fb_.fresh);
   drive_faults_ = dev_.arm.status().faults | dev_.base.status().faults;
   drive_reported_fault_ = arm == hal::IoResult::fault || base == hal::IoResult::fault;
-  scan_fresh_ = dev_.scanner.read(scan_) == hal::IoResult::ok && usable(scan_);
+  scan_fresh_ = dev_.scanner.read(scan_) == hal::IoResult::ok && hal::well_formed(scan_);
   if (scan_fresh_) {
     last_usable_scan_ns_ = scan_.stamp_ns;
   }

@@ -5,30 +5,12 @@
 
 namespace orbit::fw {
 
-namespace {
-
-bool well_formed(const hal::RangeReading& r) noexcept {
-  if (r.count < 0 || r.count > hal::kMaxRangeRays) {
-    return false;
-  }
-  for (int i = 0; i < r.count; ++i) {
-    const hal::RangeRay& ray = r.rays[static_cast<std::size_t>(i)];
-    if (!std::isfinite(ray.azimuth) || !std::isfinite(ray.elevation) ||
-        (ray.valid && !std::isfinite(ray.range))) {
-      return false;
-    }
-  }
-  return true;
-}
-
-}  // namespace
-
 hal::IoResult RayFanObjectPoint::read(hal::ObjectPointReading& out) noexcept {
   const hal::IoResult r = fan_.read(reading_);
   if (r != hal::IoResult::ok) {
     return r;
   }
-  if (!well_formed(reading_)) {
+  if (!hal::well_formed(reading_)) {
     ++rejected_;
     return hal::IoResult::rejected;
   }

@@ -8,20 +8,11 @@
 
 #include <cerrno>
 #include <cstdio>
-#include <ctime>
 #include <system_error>
 
+#include "orbit/hal/monotonic_clock.hpp"
+
 namespace orbit::fw {
-
-namespace {
-
-std::int64_t now_ns() noexcept {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
-
-}  // namespace
 
 ScannerThread::ScannerThread(const ScannerThreadConfig& config)
     : config_(config),
@@ -79,7 +70,7 @@ void ScannerThread::run() noexcept {
       }
       streaming_.store(true);
     }
-    const hal::scip::PollResult p = device_->poll(now_ns() + config_.poll_period_ns);
+    const hal::scip::PollResult p = device_->poll(hal::monotonic_now_ns() + config_.poll_period_ns);
     if (p == hal::scip::PollResult::kScan) {
       mailbox_->publish(device_->reading());
       published_.fetch_add(1);

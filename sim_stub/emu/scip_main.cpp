@@ -16,6 +16,7 @@
 
 #include "orbit/fw/config_error.hpp"
 #include "orbit/fw/scenario.hpp"
+#include "orbit/hal/monotonic_clock.hpp"
 #include "orbit/sim/scene.hpp"
 #include "orbit/sim/scene_scan_source.hpp"
 #include "orbit/sim/scip_emulator.hpp"
@@ -43,12 +44,6 @@ constexpr const char* kUsage =
     "  --stall-at S --stall-for T      no scans for T s from S s after start\n"
     "  --unplug-at S --unplug-for T    close the pty at S s; re-create after T s (T < 0: never)\n"
     "  --duration S           stop after S s (default: until SIGINT)\n";
-
-std::int64_t now_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
 
 bool parse_doubles(const char* text, std::vector<double>* out, std::size_t n) {
   out->clear();
@@ -216,7 +211,7 @@ int main(int argc, char** argv) {
   sim::ScipEmulatorConfig config;
   config.scan_period_ns = static_cast<std::int64_t>(period_ms * 1e6);
   sim::SceneScanSource source(scene, config.params, [T_w_l](std::int64_t) { return T_w_l; });
-  const std::int64_t start = now_ns();
+  const std::int64_t start = hal::monotonic_now_ns();
   sim::ScipEmulator emu(config, &source, start);
   emu.set_checksum_every(checksum_every);
   emu.set_truncate_every(truncate_every);
@@ -260,7 +255,7 @@ int main(int argc, char** argv) {
       until = std::min(until, start + static_cast<std::int64_t>(actions[next].at * kS));
     }
     rc = server.run(sfd, until);
-    if (rc != 0 || now_ns() < until || until == end) {
+    if (rc != 0 || hal::monotonic_now_ns() < until || until == end) {
       break;  // a signal, an error or the end
     }
     if (actions[next].kind == 0) {

@@ -10,17 +10,12 @@
 #include <array>
 #include <cerrno>
 #include <cstring>
-#include <ctime>
+
+#include "orbit/hal/monotonic_clock.hpp"
 
 namespace orbit::sim {
 
 namespace {
-
-std::int64_t monotonic_now_ns() noexcept {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
 
 void make_raw(int fd) {
   termios tio{};
@@ -110,7 +105,7 @@ void ScipPtyServer::flush(std::int64_t now_ns) {
       return;
     }
     // Stamped before the call: the bytes may reach the reader before write() returns to us.
-    const std::int64_t t_write = monotonic_now_ns();
+    const std::int64_t t_write = hal::monotonic_now_ns();
     const ssize_t w = ::write(master_, out.data(), out.size());
     if (w > 0) {
       counters_.bytes_out += static_cast<std::uint64_t>(w);
@@ -173,7 +168,7 @@ void ScipPtyServer::on_time(std::int64_t now_ns) {
 int ScipPtyServer::run(int stop_fd, std::int64_t end_ns) {
   constexpr std::int64_t kMaxSleepNs = 10'000'000;  // picks up request_unplug and fault setters
   for (;;) {
-    std::int64_t now = monotonic_now_ns();
+    std::int64_t now = hal::monotonic_now_ns();
     if (now >= end_ns) {
       return 0;
     }
@@ -200,7 +195,7 @@ int ScipPtyServer::run(int stop_fd, std::int64_t end_ns) {
       return 0;
     }
     if (master_ >= 0 && (pfds[1].revents & (POLLIN | POLLOUT)) != 0) {
-      on_readable(monotonic_now_ns());
+      on_readable(hal::monotonic_now_ns());
     }
   }
 }

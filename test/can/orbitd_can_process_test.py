@@ -10,10 +10,7 @@ import csv
 import json
 import math
 import os
-import socket
-import subprocess
 import sys
-import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../support/python"))
 import orbit_testing  # noqa: E402
@@ -35,34 +32,9 @@ def run(orbitd, emulator, src, work, orbitd_args, emulator_args, seconds=None):
     """Starts the emulator on two socketpairs, runs orbitd on the other ends; returns
     (orbitd's CompletedProcess, the emulator's output)."""
     os.makedirs(work, exist_ok=True)
-    arm = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
-    base = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
-    emu_fds = [arm[1].fileno(), base[1].fileno()]
-    emu = subprocess.Popen(
-        [emulator, "--arm-fd", str(emu_fds[0]), "--base-fd", str(emu_fds[1]), "--stats"]
-        + emulator_args,
-        pass_fds=emu_fds, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    ready = emu.stdout.readline().strip()
-    if ready != "orbit-drive-emu: ready":
-        emu.kill()
-        fail("the emulator did not start: " + ready + emu.stdout.read())
-    arm[1].close()
-    base[1].close()
-    fds = [arm[0].fileno(), base[0].fileno()]
-    try:
-        o = subprocess.run(
-            [orbitd, "--config", orbit_testing.functional_config(src, work), "--hal", "can", "--can-fds",
-             "%d,%d" % (fds[0], fds[1])] + orbitd_args,
-            pass_fds=fds, capture_output=True, text=True, timeout=120, cwd=work)
-    finally:
-        arm[0].close()
-        base[0].close()
-        emu.terminate()
-        emu_out = emu.communicate(timeout=10)[0]
-    print(o.stdout)
-    print(o.stderr)
-    print(emu_out)
-    return o, emu_out
+    return orbit_testing.run_against_drive_emulator(
+        [orbitd, "--config", orbit_testing.functional_config(src, work), "--hal", "can"]
+        + orbitd_args, emulator, emulator_args, work)
 
 
 def read_log(path):

@@ -12,8 +12,6 @@ import csv
 import math
 import os
 import re
-import socket
-import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../support/python"))
@@ -38,43 +36,15 @@ def run(orbitd, emulator, src, work, seconds, emulator_args):
     depth_socket = os.path.join(work, "depth.sock")
     log = os.path.join(work, "run.csv")
     config = orbit_testing.functional_config(src, work)
-    arm = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
-    base = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
-    emu_fds = [arm[1].fileno(), base[1].fileno()]
-    emu = subprocess.Popen(
-        [emulator, "--arm-fd", str(emu_fds[0]), "--base-fd", str(emu_fds[1]), "--stats",
-         "--config", config, "--scenario", os.path.join(src, SCENARIO),
-         "--q", ARM_Q, "--scip-link", scip_link, "--depth-socket", depth_socket] + emulator_args,
-        pass_fds=emu_fds, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    # It names its sensors, then says it is ready.
-    first = []
-    for _ in range(5):
-        line = emu.stdout.readline().strip()
-        first.append(line)
-        if line == "orbit-drive-emu: ready" or not line:
-            break
-    if first[-1] != "orbit-drive-emu: ready":
-        emu.kill()
-        fail("the emulator did not start: " + "\n".join(first) + emu.stdout.read())
-    print("\n".join(first))
-    arm[1].close()
-    base[1].close()
-    fds = [arm[0].fileno(), base[0].fileno()]
-    try:
-        o = subprocess.run(
-            [orbitd, "--config", config, "--hal", "can", "--can-fds", "%d,%d" % (fds[0], fds[1]),
-             "--scanner", "scip:" + scip_link, "--wrist", "depthd:" + depth_socket,
-             "--scenario", os.path.join(src, SCENARIO), "--timing-run", str(seconds), "--no-rt",
-             "--log", log],
-            pass_fds=fds, capture_output=True, text=True, timeout=120, cwd=work)
-    finally:
-        arm[0].close()
-        base[0].close()
-        emu.terminate()
-        emu_out = emu.communicate(timeout=10)[0]
-    print(o.stdout)
-    print(o.stderr)
-    print(emu_out)
+    o, emu_out = orbit_testing.run_against_drive_emulator(
+        [orbitd, "--config", config, "--hal", "can",
+         "--scanner", "scip:" + scip_link, "--wrist", "depthd:" + depth_socket,
+         "--scenario", os.path.join(src, SCENARIO), "--timing-run", str(seconds), "--no-rt",
+         "--log", log],
+        emulator,
+        ["--config", config, "--scenario", os.path.join(src, SCENARIO), "--q", ARM_Q,
+         "--scip-link", scip_link, "--depth-socket", depth_socket] + emulator_args,
+        work)
     if o.returncode != 0:
         fail("orbitd exited %d" % o.returncode)
     with open(log, newline="") as f:

@@ -21,6 +21,7 @@
 #include "orbit/fw/depthd/depth_pipeline.hpp"
 #include "orbit/fw/depthd/openni_source.hpp"
 #include "orbit/hal/depth/depth_socket.hpp"
+#include "orbit/hal/monotonic_clock.hpp"
 
 namespace {
 
@@ -103,12 +104,6 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-std::int64_t monotonic_ns() {
-  timespec ts{};
-  ::clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -147,7 +142,7 @@ int main(int argc, char** argv) {
                k.cy, pipeline->plan().count, pipeline->plan().stride, opt.socket.c_str());
 
   const auto timeout_ns = static_cast<std::int64_t>(opt.frame_timeout * 1e9);
-  std::int64_t last_frame_ns = monotonic_ns();
+  std::int64_t last_frame_ns = orbit::hal::monotonic_now_ns();
   std::uint64_t frames = 0;
   std::uint64_t confident = 0;
   std::uint64_t stream_errors = 0;
@@ -156,7 +151,7 @@ int main(int argc, char** argv) {
     orbit::fw::DepthFrameView view;
     // Short waits so a signal is seen promptly (waitForAnyStream is not interrupted by one).
     const orbit::fw::FrameWait w = camera->wait(100, view);
-    const std::int64_t now = monotonic_ns();
+    const std::int64_t now = orbit::hal::monotonic_now_ns();
     if (w == orbit::fw::FrameWait::frame) {
       last_frame_ns = now;
       const orbit::hal::DepthPacket& p = pipeline->process(view, true, camera->frames_dropped());

@@ -2,17 +2,12 @@
 #include "orbit/fw/depthd/openni_source.hpp"
 
 #include <OpenNI.h>
-#include <time.h>
+
+#include "orbit/hal/monotonic_clock.hpp"
 
 namespace orbit::fw {
 
 namespace {
-
-std::int64_t monotonic_ns() noexcept {
-  timespec ts{};
-  ::clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
 
 // OpenNI2's detail text, on one line: it comes with tabs and newlines.
 std::string extended_error() {
@@ -120,7 +115,7 @@ FrameWait OpenNiSource::wait(int timeout_ms, DepthFrameView& view) noexcept {
     error_ = (e != nullptr && *e != '\0') ? e : "OpenNI2 readFrame failed";
     return FrameWait::error;
   }
-  const std::int64_t now = monotonic_ns();
+  const std::int64_t now = hal::monotonic_now_ns();
   const openni::VideoFrameRef& f = impl_->frame;
   if (f.getWidth() != width_ || f.getHeight() != height_ || f.getStrideInBytes() < 2 * width_) {
     error_ = "frame of an unexpected size";

@@ -6,21 +6,15 @@
 
 #include <cerrno>
 #include <cstdio>
-#include <ctime>
 #include <string_view>
 
+#include "orbit/hal/monotonic_clock.hpp"
 #include "orbit/hal/scip/scip_serial.hpp"
 #include "orbit/hal/unique_fd.hpp"
 
 namespace orbit::hal::scip {
 
 namespace {
-
-std::int64_t now_ns() noexcept {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
 
 timespec to_timespec(std::int64_t ns) noexcept {
   if (ns < 0) {
@@ -134,7 +128,8 @@ OpenResult ScipDevice::open(const char* path) noexcept {
 
   // One step: send, wait for the matching reply block, check its status.
   auto step = [&](OpenStep s, const char* bytes, std::size_t length, int ok1, int ok2) -> bool {
-    const Wait w = transact(bytes, length, now_ns() + config_.step_timeout_ns, &status);
+    const Wait w =
+        transact(bytes, length, hal::monotonic_now_ns() + config_.step_timeout_ns, &status);
     if (w == Wait::kUnplugged) {
       fail_open(&r, s, "the device went away");
       return false;
@@ -207,7 +202,7 @@ OpenResult ScipDevice::open(const char* path) noexcept {
   }
   reading_.min_range = static_cast<double>(params_.dmin_mm) * 1e-3;
   reading_.max_range = static_cast<double>(params_.dmax_mm) * 1e-3;
-  last_scan_ns_ = now_ns();
+  last_scan_ns_ = hal::monotonic_now_ns();
   ++counters_.opens;
   r.ok = true;
   r.failed_step = OpenStep::kDone;
@@ -226,7 +221,7 @@ bool ScipDevice::write_all(const char* bytes, std::size_t length,
     if (w < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) {
       break;
     }
-    const std::int64_t left = deadline_ns - now_ns();
+    const std::int64_t left = deadline_ns - hal::monotonic_now_ns();
     if (left <= 0) {
       break;
     }
@@ -245,7 +240,7 @@ ScipDevice::Wait ScipDevice::read_some(std::int64_t deadline_ns, std::size_t* n)
   *n = 0;
   pollfd pfds[2] = {{fd(), POLLIN, 0}, {wake_fd_, POLLIN, 0}};
   const nfds_t count = wake_fd_ >= 0 ? 2 : 1;
-  const timespec ts = to_timespec(deadline_ns - now_ns());
+  const timespec ts = to_timespec(deadline_ns - hal::monotonic_now_ns());
   const int rc = ppoll(pfds, count, &ts, nullptr);
   if (rc < 0) {
     return errno == EINTR ? Wait::kOk : Wait::kUnplugged;
@@ -296,7 +291,7 @@ ScipDevice::Wait ScipDevice::transact(const char* command, std::size_t length,
     return fd_.has_value() ? Wait::kTimeout : Wait::kUnplugged;
   }
   while (!block_done_) {
-    if (now_ns() >= deadline_ns) {
+    if (hal::monotonic_now_ns() >= deadline_ns) {
       in_transaction_ = false;
       return Wait::kTimeout;
     }
@@ -306,7 +301,7 @@ ScipDevice::Wait ScipDevice::transact(const char* command, std::size_t length,
       in_transaction_ = false;
       return w;
     }
-    const std::int64_t t = now_ns();
+    const std::int64_t t = hal::monotonic_now_ns();
     parser_.feed(std::span<const char>(rx_.data(), n),
                  [this, t](const Event& e) { on_event(e, t); });
   }
@@ -400,7 +395,7 @@ PollResult ScipDevice::poll(std::int64_t deadline_ns) noexcept {
     return PollResult::kScan;
   }
   for (;;) {
-    std::int64_t now = now_ns();
+    std::int64_t now = hal::monotonic_now_ns();
     if (now - last_scan_ns_ >= config_.stall_timeout_ns) {
       ++counters_.stalls;
       restart(now);
@@ -422,7 +417,7 @@ PollResult ScipDevice::poll(std::int64_t deadline_ns) noexcept {
     if (n == 0) {
       continue;
     }
-    now = now_ns();
+    now = hal::monotonic_now_ns();
     parser_.feed(std::span<const char>(rx_.data(), n),
                  [this, now](const Event& e) { on_event(e, now); });
     for (std::size_t k = 0; k < kErrorKinds; ++k) {

@@ -121,7 +121,6 @@ class Cycle {
   void set_status(StatusMailbox* mailbox) noexcept { status_ = mailbox; }
   // Times the operator re-picked the pivot (OperatorInput::recentre with a depth reading).
   std::int64_t recentres() const noexcept { return recentres_; }
-  const control::ObjectEstimate& object_estimate() const noexcept { return estimator_.estimate(); }
   // True once a stop request has been carried out: the robot is at rest (IDLE) or in FAULT.
   bool stopped() const noexcept;
 

@@ -11,13 +11,16 @@
 
 namespace orbit::hal {
 
+// CLOCK_MONOTONIC in ns: the time base of every real device's stamps and deadlines.
+inline std::int64_t monotonic_now_ns() noexcept {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
 class MonotonicClock final : public Clock {
  public:
-  std::int64_t now_ns() const noexcept override {
-    timespec ts{};
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-  }
+  std::int64_t now_ns() const noexcept override { return monotonic_now_ns(); }
 
   std::int64_t sleep_until_ns(std::int64_t t_ns) noexcept override {
     timespec ts{};

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 #include "orbit/hal/status.hpp"
@@ -27,6 +28,24 @@ struct RangeReading {
   int count = 0;              // rays used, 0..kMaxRangeRays
   std::array<RangeRay, kMaxRangeRays> rays{};
 };
+
+// A reading a consumer may use: a sane layout and no number that is not a number (a driver
+// passing NaN through). Rays without a return or out of range are normal (valid = false); a NaN
+// poisons the whole reading, since its neighbours cannot be trusted either.
+inline bool well_formed(const RangeReading& r) noexcept {
+  if (r.count < 0 || r.count > kMaxRangeRays || !std::isfinite(r.min_range) ||
+      !std::isfinite(r.max_range)) {
+    return false;
+  }
+  for (int i = 0; i < r.count; ++i) {
+    const RangeRay& ray = r.rays[static_cast<std::size_t>(i)];
+    if (!std::isfinite(ray.azimuth) || !std::isfinite(ray.elevation) ||
+        (ray.valid && !std::isfinite(ray.range))) {
+      return false;
+    }
+  }
+  return true;
+}
 
 class RangeSensor {
  public:
